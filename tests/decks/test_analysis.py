@@ -119,13 +119,14 @@ def test_mdanalysis_readers_and_snapshot(tmp_path):
     dump = tmp_path / "dump.lammpstrj"
     brk = np.arange(len(xy)) % 3
     write_dump(dump, xy, 0.5 * d, brk, [0, 100])
-    uu = readers.dump_universe(data, dump)
-    frames = list(readers.frames(uu, dump))
+    frames = list(readers.frames(readers.universe(dump, data, timestep=0.01)))
     assert [f["step"] for f in frames] == [0, 100]
-    # MDAnalysis moves the box corner to the origin; frames() puts LAMMPS coordinates back
+    assert [f["time"] for f in frames] == [0.0, 1.0]
+    # MDAnalysis moves the box corner to the origin; universe() puts LAMMPS coordinates back
     np.testing.assert_allclose(frames[1]["xy"][:, 0], xy[:, 0] + 1.0, atol=1e-4)
     np.testing.assert_allclose(frames[0]["v_brk"], brk)
-    out = snapshots.render(data, dump, tmp_path / "snap.png", steps=[0, 100], titles=["a", "b"])
+    out = snapshots.render(data, dump, tmp_path / "snap.png", steps=[0, 100], titles=["a", "b"],
+                           timestep=0.01)
     assert out.stat().st_size > 1000
 
 

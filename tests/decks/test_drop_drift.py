@@ -1,22 +1,22 @@
-"""input_decks/drop_drift at a tiny size (50 s instead of 300 s), with its post-processing (make demo)."""
+"""input_decks/drop_drift at a tiny size (50 s instead of 300 s), with its post-processing (python -m icedem.drop_drift)."""
 
 import math
 
 import pytest
 from scipy.optimize import brentq
 
-from icedem import demo
+from icedem import drop_drift
 
 
-def test_drop_drift_demo_small(tmp_path):
-    assert demo.main(["--steps", "5000", "--out", str(tmp_path)]) == 0
-    for name in ("log.lammps", "drop_drift.dump", "drop_drift.png", "demo.log"):
+def test_drop_drift_small(tmp_path):
+    assert drop_drift.main(["--steps", "5000", "--out", str(tmp_path)]) == 0
+    for name in ("log.lammps", "drop_drift.dump", "drop_drift.png", "drop_drift.log"):
         assert (tmp_path / name).stat().st_size > 0, name
     assert (tmp_path / "drop_drift.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     log = (tmp_path / "log.lammps").read_text()
     assert "ERROR" not in log
 
-    _, _, _, want, rows = demo.analyse(tmp_path, dict(demo.DEFAULTS))
+    _, _, _, want, rows = drop_drift.analyse(tmp_path, dict(drop_drift.DEFAULTS))
     assert [round(r["radius"], 6) for r in rows] == [0.5, 1.0, 1.5, 2.0]
     for row, h in zip(rows, want):
         r = row["radius"]

@@ -54,12 +54,11 @@ def main(argv=None) -> int:
 
     parser = argparse.ArgumentParser(prog="python -m icedem.analysis.field",
                                      description=__doc__.split("\n\n")[0])
-    parser.add_argument("data")
-    parser.add_argument("dump")
-    parser.add_argument("--bands", type=int, default=10)
+    parser.add_argument("data", help="write_data file of the run (topology)")
+    parser.add_argument("dump", help="custom dump of the run (log.lammps beside it gives dt)")
+    parser.add_argument("--bands", type=int, default=10, help="horizontal bands (default 10)")
     args = parser.parse_args(argv)
-    u = readers.dump_universe(args.data, args.dump)
-    frames = list(readers.frames(u, args.dump))
+    frames = list(readers.frames(readers.universe(args.dump, args.data)))
     first, last = frames[0], frames[-1]
     res = localisation(first["xy"][:, 1], last["xy"][:, 1] - first["xy"][:, 1], args.bands,
                        last.get("failed"))

@@ -14,9 +14,9 @@ from icedem.analysis import readers
 from icedem.plotting import pyplot
 
 
-def load_frames(data, dump):
-    u = readers.dump_universe(data, dump)
-    return list(readers.frames(u, dump))
+def load_frames(data, dump, timestep=None):
+    """Frames of a run in true coordinates (:func:`icedem.analysis.readers.universe`)."""
+    return list(readers.frames(readers.universe(dump, data, timestep=timestep)))
 
 
 def nearest_frames(frames, steps):
@@ -45,14 +45,14 @@ def draw(ax, frame, color="v_brk", vmax=None, level=0.0, cmap="viridis"):
 
 
 def render(data, dump, out, steps=None, titles=None, color="v_brk", level=0.0, xwindow=None,
-           ywindow=None):
+           ywindow=None, timestep=None):
     """Write a PNG with one panel per requested step (all frames if steps is None).
 
     ``xwindow`` is one (xmin, xmax) for every panel, or a list with one per panel.
     """
     plt = pyplot()
 
-    frames = load_frames(data, dump)
+    frames = load_frames(data, dump, timestep)
     chosen = frames if steps is None else nearest_frames(frames, steps)
     vmax = max(1.0, max(float(np.max(f.get(color, [0]))) for f in chosen))
     if xwindow is None:

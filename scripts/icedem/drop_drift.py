@@ -1,14 +1,15 @@
-"""``make demo``: ice blocks of four sizes dropped into a current (input_decks/drop_drift).
+"""The drop_drift driver: ice blocks of four sizes dropped into a current (input_decks/drop_drift).
 
-Runs the deck through scripts/lmp-ice, then compares each block's heave with its analytic floating
+Runs the deck through scripts/lmp-ice, reads its dump through MDAnalysis in true coordinates
+(icedem.analysis.readers.universe), then compares each block's heave with its analytic floating
 draft (the cap depth h where rho_w V_cap(h) = rho_i V_sphere) and its drift with the current speed.
 Writes, in the output directory (default input_decks/drop_drift/run/):
   log.lammps        the LAMMPS log
   drop_drift.dump   the trajectories
   drop_drift.png    heave and drift against the analytic draft and current speed
-  demo.log          the comparison, also printed
+  drop_drift.log    the comparison, also printed
 
-    python -m icedem.demo [--steps N] [--out DIR] [--np N]
+    python -m icedem.drop_drift [--steps N] [--out DIR] [--np N]
 """
 
 import argparse
@@ -18,8 +19,10 @@ import sys
 from pathlib import Path
 
 import numpy as np
+from scipy.optimize import brentq
 
 from icedem import env
+from icedem.analysis import readers
 from icedem.plotting import pyplot, save_figure
 
 DECK = env.ROOT / "input_decks" / "drop_drift" / "in.drop_drift"
@@ -32,31 +35,22 @@ def cap_volume(r, h):
 
 
 def floating_draft(r, rho_i, rho_w):
-    """Cap depth where the displaced water weighs as much as the sphere (bisection)."""
+    """Cap depth (m) where the displaced water weighs as much as the sphere."""
     target = rho_i / rho_w * 4 / 3 * math.pi * r ** 3
-    lo, hi = 0.0, 2 * r
-    for _ in range(200):
-        mid = 0.5 * (lo + hi)
-        lo, hi = (mid, hi) if cap_volume(r, mid) < target else (lo, mid)
-    return 0.5 * (lo + hi)
+    return brentq(lambda h: cap_volume(r, h) - target, 0.0, 2 * r, xtol=1e-14, rtol=1e-15)
 
 
-def read_dump(path):
-    """LAMMPS custom dump -> (timesteps, columns, array[frame, atom, column]), atoms sorted by id."""
-    steps, frames, columns = [], [], None
-    lines = Path(path).read_text().splitlines()
-    i = 0
-    while i < len(lines):
-        if lines[i].startswith("ITEM: TIMESTEP"):
-            steps.append(int(lines[i + 1]))
-            natoms = int(lines[i + 3])
-            columns = lines[i + 8].split()[2:]
-            rows = np.array([[float(v) for v in l.split()] for l in lines[i + 9:i + 9 + natoms]])
-            frames.append(rows[np.argsort(rows[:, 0])])
-            i += 9 + natoms
-        else:
-            i += 1
-    return np.array(steps), columns, np.array(frames)
+def read_dump(path, dt):
+    """The deck's dump through MDAnalysis -> (times in s, {column: array[frame, atom]}), atoms
+    sorted by id, positions in the deck's own coordinates."""
+    frames = list(readers.frames(readers.universe(path, timestep=dt)))
+    t = np.array([f["time"] for f in frames])
+    columns = {"xu": np.array([f["xyz"][:, 0] for f in frames]),
+               "yu": np.array([f["xyz"][:, 1] for f in frames]),
+               "zu": np.array([f["xyz"][:, 2] for f in frames])}
+    for name in ("radius", "vx", "vy", "vz"):
+        columns[name] = np.array([f[name] for f in frames])
+    return t, columns
 
 
 def run_deck(out, steps, nprocs, variables):
@@ -74,12 +68,10 @@ def run_deck(out, steps, nprocs, variables):
 
 
 def analyse(out, params):
-    steps, cols, data = read_dump(out / "drop_drift.dump")
-    t = steps * params["dt"]
-    c = {name: k for k, name in enumerate(cols)}
-    radius = data[0, :, c["radius"]]
-    draft = radius[None, :] - data[:, :, c["zu"]]           # immersion depth of each block
-    drift = data[:, :, c["vx"]]
+    t, data = read_dump(out / "drop_drift.dump", params["dt"])
+    radius = data["radius"][0]
+    draft = radius[None, :] - data["zu"]           # immersion depth of each block (level 0)
+    drift = data["vx"]
     want = np.array([floating_draft(r, params["rho_i"], params["rho_w"]) for r in radius])
     late = t >= 0.8 * t[-1]                                   # the last fifth of the run
     rows = []
@@ -115,10 +107,13 @@ def plot(path, t, draft, drift, want, rows, current):
 
 
 def main(argv=None):
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--steps", type=int, default=30000, help="time steps (dt = 0.01 s); default 30000")
-    parser.add_argument("--out", type=Path, default=env.ROOT / "input_decks" / "drop_drift" / "run")
-    parser.add_argument("--np", type=int, default=1, dest="nprocs", help="MPI ranks")
+    parser = argparse.ArgumentParser(prog="python -m icedem.drop_drift", description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--steps", type=int, default=30000,
+                        help="time steps of dt = 0.01 s (default 30000, i.e. 300 s)")
+    parser.add_argument("--out", type=Path, default=env.ROOT / "input_decks" / "drop_drift" / "run",
+                        help="output directory (default input_decks/drop_drift/run)")
+    parser.add_argument("--np", type=int, default=1, dest="nprocs", help="MPI ranks (default 1)")
     args = parser.parse_args(argv)
 
     params = dict(DEFAULTS)
@@ -136,7 +131,7 @@ def main(argv=None):
                      f"{row['drift_over_current']:17.4f}  {row['drift_max_over_current']:14.4f}")
     lines.append(f"plot: {args.out / 'drop_drift.png'}; log: {args.out / 'log.lammps'}")
     text = "\n".join(lines)
-    (args.out / "demo.log").write_text(text + "\n")
+    (args.out / "drop_drift.log").write_text(text + "\n")
     print(text)
     return 0
 
