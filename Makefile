@@ -29,9 +29,15 @@ system-deps:
 	  apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $$missing; \
 	fi
 
+# The wheel's liblammps.so needs libmpi.so.12 from the mpich wheel in the venv's lib/, which the
+# loader does not search: a .pth file loads it at interpreter start, so 'import lammps' works in
+# any python of the venv (Jupyter included), first or after anything else.
+MPI_PRELOAD_PTH = import ctypes, os, sys; _p = os.path.join(sys.prefix, "lib", "libmpi.so.12"); os.path.exists(_p) and ctypes.CDLL(_p, mode=ctypes.RTLD_GLOBAL)
+
 $(VENV_STAMP): requirements.txt
 	@test -x $(VENV)/bin/python || $(PYTHON) -m venv $(VENV)
 	$(VENV)/bin/pip install -q --disable-pip-version-check -r requirements.txt
+	@echo '$(MPI_PRELOAD_PTH)' > "$$($(VENV)/bin/python -c 'import sysconfig; print(sysconfig.get_paths()["purelib"])')/icedem-mpi-preload.pth"
 	@cp requirements.txt $@
 
 venv: $(VENV_STAMP)

@@ -23,7 +23,7 @@ def make_lmp():
     instances = []
 
     def factory(*cmdargs):
-        lmp = env.lammps(cmdargs=list(cmdargs))
+        lmp = env.lammps(cmdargs=list(cmdargs), quiet=True)
         instances.append(lmp)
         return lmp
 

@@ -35,16 +35,17 @@ def _preload_mpi() -> None:
 _preload_mpi()
 
 
-def lammps(cmdargs=None, log: str = "none", screen: bool = False, comm=None):
+def lammps(cmdargs=None, log: str = "none", quiet: bool = False, comm=None):
     """A ``lammps.lammps`` instance with the IceDEM styles registered.
 
-    ``cmdargs`` are extra LAMMPS command-line arguments; by default there is no log file and
-    no screen output, which is what tests and drivers want.
+    By default LAMMPS prints to the screen (thermo output shows, as in ``lmp``) and writes no
+    log file; ``quiet=True`` silences the screen (tests, drivers that print their own progress).
+    ``cmdargs`` are extra LAMMPS command-line arguments; ``comm`` an mpi4py communicator.
     """
     import lammps as lammps_module
 
     args = ["-nocite", "-log", log]
-    if not screen:
+    if quiet:
         args += ["-screen", "none"]
     args += list(cmdargs or [])
     lmp = lammps_module.lammps(cmdargs=args, comm=comm)

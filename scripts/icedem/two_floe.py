@@ -241,7 +241,7 @@ def run_deck(params: dict, workdir, nprocs: int = 1, deck: Path = DECK, timeout=
 
 def _run_here(deck: Path, variables: dict) -> None:
     """Body of ``python -m icedem.two_floe run``: one deck run in the current directory."""
-    lmp = env.lammps(cmdargs=["-log", "log.lammps"] + _deck_cmdargs(variables))
+    lmp = env.lammps(cmdargs=["-log", "log.lammps"] + _deck_cmdargs(variables), quiet=True)
     try:
         lmp.file(str(deck))
     finally:

@@ -15,7 +15,7 @@ _CACHE = {}
 def have_style(kind: str, name: str) -> bool:
     key = (kind, name)
     if key not in _CACHE:
-        lmp = env.lammps()
+        lmp = env.lammps(quiet=True)
         try:
             _CACHE[key] = bool(lmp.has_style(kind, name))
         finally:

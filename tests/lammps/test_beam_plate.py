@@ -32,7 +32,7 @@ def test_builder_matches_mass_per_area_and_D(kind, tmp_path):
     assert 2 * s.radius.max() <= lengths.min() + 1e-12                               # no overlaps
     s.write_data(tmp_path / "s.data")
     from icedem import env
-    lmp = env.lammps()
+    lmp = env.lammps(quiet=True)
     try:
         lmp.commands_string(f"units si\natom_style bpm/sphere\nread_data {tmp_path / 's.data'}\n")
         assert lmp.get_natoms() == s.n

@@ -19,7 +19,7 @@ TOL = 1e-10
 def serial_reference(tmp_path_factory):
     from icedem import env
     work = tmp_path_factory.mktemp("pile1")
-    lmp = env.lammps()
+    lmp = env.lammps(quiet=True)
     lmp.commands_string(pile_deck(steps=1000, dump=str(work / "pos.txt"), start=str(work / "start.txt")))
     counts = [lmp.extract_compute("p", 0, 1)[k] for k in range(3)]
     lmp.close()
@@ -52,13 +52,13 @@ def test_restart_mid_run_reproduces_uninterrupted_run(tmp_path, serial_reference
     from icedem import env
     ref = serial_reference[0]
     restart = tmp_path / "pile.restart"
-    lmp = env.lammps()
+    lmp = env.lammps(quiet=True)
     lmp.commands_string(pile_deck(restart_at=500, write=str(restart)))
     lmp.close()
 
     results = {}
     for wipe in (False, True):
-        lmp = env.lammps()
+        lmp = env.lammps(quiet=True)
         dump = tmp_path / f"pos-{wipe}.txt"
         text = restart_continue_deck(str(restart), 500, dump=str(dump))
         head, tail = text.split("run 500\n")

@@ -267,16 +267,16 @@ def test_floe_restart_mid_run_reproduces_uninterrupted_run(tmp_path):
     from icedem import env
     straight = field_deck(1000).replace("pos.txt", str(tmp_path / "a.txt")).replace(
         "start.txt", str(tmp_path / "s.txt"))
-    lmp = env.lammps()
+    lmp = env.lammps(quiet=True)
     lmp.commands_string(straight)
     assert lmp.extract_compute("p", 0, 1)[1] > 0
     lmp.close()
     first = field_deck(500).split("write_dump all custom pos.txt")[0].replace(
         "start.txt", str(tmp_path / "s2.txt"))
-    lmp = env.lammps()
+    lmp = env.lammps(quiet=True)
     lmp.commands_string(first + f"write_restart {tmp_path / 'f.restart'}\n")
     lmp.close()
-    lmp = env.lammps()
+    lmp = env.lammps(quiet=True)
     lmp.commands_string(f"""
 newton off
 read_restart {tmp_path / 'f.restart'}

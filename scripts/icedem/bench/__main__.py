@@ -73,7 +73,7 @@ def parse_args(argv=None):
 
 
 def style_checker():
-    lmp = env.lammps()
+    lmp = env.lammps(quiet=True)
     cache = {}
 
     def have(category, style):
