@@ -101,7 +101,7 @@ def analyse_run(wd: Path, bands: int = 10, from_step: int = 0) -> dict:
     """
     from icedem.analysis import readers
 
-    frames = list(readers.frames(readers.universe(wd / "dump.lammpstrj", wd / "data.initial")))
+    frames = list(readers.frames(readers.universe(wd / "dump.lammpstrj", wd / "initial.data")))
     steps = np.array([f["step"] for f in frames])
     k0 = int(np.nonzero(steps >= from_step)[0][0]) if np.any(steps >= from_step) else 0
     k0 = min(k0, len(frames) - 2)

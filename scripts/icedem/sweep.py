@@ -209,7 +209,7 @@ def plot_stages(result, out, path):
         # first failure where the first bond has gone
         pts["first failure"] = result["d_first_break"]
     steps, titles = [], []
-    frames = snapshots.load_frames(wd / "data.initial", dump)
+    frames = snapshots.load_frames(wd / "initial.data", dump)
     have = np.array([f["step"] for f in frames])
     for name, d in pts.items():
         i = int(np.argmin(np.abs(rec["disp_m"] - d)))
@@ -230,7 +230,7 @@ def plot_stages(result, out, path):
         damaged = f["v_brk"] >= 2 if "v_brk" in f else np.zeros(len(f["xy"]), bool)
         xc = float(np.median(f["xy"][damaged, 0])) if damaged.sum() >= 3 else xc0
         wins.append((xc - half, xc + half))
-    snapshots.render(wd / "data.initial", dump, path, steps=steps, titles=titles, xwindow=wins)
+    snapshots.render(wd / "initial.data", dump, path, steps=steps, titles=titles, xwindow=wins)
     return path
 
 

@@ -81,7 +81,7 @@ def test_tiny_deck_serial_and_two_ranks(tiny_runs):
     np.testing.assert_allclose(b["Fpush_N_per_m"][pre], a["Fpush_N_per_m"][pre],
                                rtol=1e-6, atol=1e-6 * max(1.0, res["F_peak"]))
     for wd in (serial, par):
-        assert (wd / "data.initial").exists() and (wd / "summary.txt").exists()
+        assert (wd / "initial.data").exists() and (wd / "summary.txt").exists()
 
 
 def test_floes_float_at_the_lattice_draft_before_contact(tiny_runs):
@@ -161,3 +161,28 @@ def test_sweep_writes_its_files(tiny_sweep):
     from icedem.analysis import fit as fitmod
     doc = fitmod.read_params(out / "kic_params.json")
     assert math.isfinite(doc["K_Ic"]) and doc["K_Ic"] > 0
+
+
+def test_dumps_open_in_mdanalysis_with_their_bonds(tmp_path):
+    """With dumps on, the deck writes its intact bonds every frame (dump local, for OVITO); the
+    data file and the particle dump open as one MDAnalysis Universe in the deck's coordinates."""
+    from icedem.analysis import readers
+    require_styles(*TWO_FLOE_STYLES)
+    wd = two_floe.run_deck(dict(TINY, h=1.0, nframes=4), tmp_path / "dumps", nprocs=1)
+    summary = two_floe.read_summary(wd / "summary.txt")
+    counts = []
+    with open(wd / "bonds.dump") as fh:
+        for line in fh:
+            if line.startswith("ITEM: NUMBER OF ENTRIES"):
+                counts.append(int(next(fh)))
+    # every bond once (not once per owner), and the broken ones gone by the last frame
+    assert counts[0] == summary["nbonds"]
+    rec = two_floe.read_record(wd / "record.dat")
+    assert counts[-1] == summary["nbonds"] - rec["nbroken"][-1] < counts[0]
+    u = readers.universe(wd / "dump.lammpstrj", wd / "initial.data")
+    assert len(u.bonds) == summary["nbonds"]
+    first = next(readers.frames(u))
+    # true coordinates: the floes' bottoms sit at the deck's draft below the water line y = 0
+    # (plain MDAnalysis would put them at the box bottom, shrink-wrapped and moving)
+    bottom = (first["xy"][:, 1] - first["radius"]).min()
+    assert bottom == pytest.approx(-summary["draft_expected"], abs=0.01 * 1.0 / TINY["nlayers"])
