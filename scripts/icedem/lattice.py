@@ -28,6 +28,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
+from scipy.optimize import brentq
+from scipy.spatial import cKDTree
 
 RHO_ICE = 917.0      # kg/m^3
 RHO_WATER = 1025.0   # kg/m^3
@@ -85,8 +87,9 @@ class Sheet:
     def n(self) -> int:
         return len(self.positions)
 
-    def bond_coeff(self, btype: int = 1, sigma_t: float = 1.0e6, tau_s: float = 1.0e6, zeta: float = 0.0) -> str:
-        """``bond_coeff`` line for bond_style ice/beam with this sheet's section."""
+    def bond_coeff(self, *, sigma_t: float, tau_s: float, zeta: float, btype: int = 1) -> str:
+        """``bond_coeff`` line for bond_style ice/beam with this sheet's section: tensile and
+        shear strength (Pa) and damping ratio are the caller's; the sheet gives E, nu, W, H."""
         return (f"bond_coeff {btype} {self.E:.10g} {self.nu:.10g} {sigma_t:.10g} {tau_s:.10g} {zeta:.10g} "
                 f"section rect {self.width:.10g} {self.height:.10g}")
 
@@ -128,49 +131,35 @@ def _square(nx: int, ny: int, a: float):
 
 
 def _hexagonal(nx: int, ny: int, a: float):
+    """Rows of nx particles a apart, ny rows sqrt(3)/2 a apart, odd rows shifted by a/2; bonds
+    join the six nearest neighbours (distance a; the next ones are sqrt(3) a away)."""
     dy = a * math.sqrt(3.0) / 2.0
-    pos = []
-    index = {}
-    for j in range(ny):
-        for i in range(nx):
-            index[(i, j)] = len(pos)
-            pos.append((i * a + (0.5 * a if j % 2 else 0.0), j * dy, 0.0))
-    bonds = []
-    for (i, j), k in index.items():
-        # right neighbour, and the two neighbours in the row above (offset rows shift by a/2)
-        nbrs = [(i + 1, j)]
-        nbrs += [(i, j + 1), (i + 1, j + 1)] if j % 2 else [(i - 1, j + 1), (i, j + 1)]
-        for key in nbrs:
-            if key in index:
-                bonds.append((k, index[key]))
-    return np.array(pos), np.array(bonds), a * dy
+    j, i = np.divmod(np.arange(nx * ny), nx)
+    pos = np.stack([i * a + 0.5 * a * (j % 2), j * dy, np.zeros(nx * ny)], axis=1)
+    bonds = cKDTree(pos[:, :2]).query_pairs(r=1.01 * a, output_type="ndarray")
+    return pos, bonds[np.lexsort((bonds[:, 1], bonds[:, 0]))], a * dy
 
 
 def _solve_width(D: float, E: float, nu: float, h: float, stiffness) -> float:
-    """Width W > 0 of the section so that stiffness(EI, GJ) = D (monotone in W: bisection)."""
+    """Width W > 0 of the section so that stiffness(EI, GJ) = D (monotone in W: one root)."""
     Gm = E / (2.0 * (1.0 + nu))
 
     def f(W):
         return stiffness(E * W * h**3 / 12.0, Gm * rect_torsion_constant(W, h)) - D
 
-    lo, hi = 1e-9 * h, h
+    hi = h
     while f(hi) < 0.0:
         hi *= 2.0
-    for _ in range(200):
-        mid = 0.5 * (lo + hi)
-        if f(mid) < 0.0:
-            lo = mid
-        else:
-            hi = mid
-    return 0.5 * (lo + hi)
+    return brentq(f, 1e-9 * h, hi, xtol=1e-15 * h, rtol=4 * np.finfo(float).eps)
 
 
 def sheet(kind: str, nx: int, ny: int, spacing: float, thickness: float, E: float, nu: float,
-          rho_ice: float = RHO_ICE, jitter: float = 0.0, seed: int = 1) -> Sheet:
+          rho_ice: float = RHO_ICE, jitter: float | None = None, seed: int = 1) -> Sheet:
     """Build a sheet of nx x ny particles.
 
     kind: ``square``, ``hexagonal`` or ``irregular`` (hexagonal with every particle displaced by a
-    uniform random vector of up to ``jitter``·spacing in x and y; default jitter 0.2).
+    uniform random vector of up to ``jitter``·spacing in x and y; ``jitter`` None means 0.2).
+    The bonds are those of the hexagonal lattice before the jitter.
     """
     a, h = float(spacing), float(thickness)
     if kind == "square":
@@ -178,13 +167,15 @@ def sheet(kind: str, nx: int, ny: int, spacing: float, thickness: float, E: floa
     elif kind in ("hexagonal", "irregular"):
         pos, bonds, cell = _hexagonal(nx, ny, a)
         if kind == "irregular":
-            jit = 0.2 if jitter == 0.0 else jitter
+            jit = 0.2 if jitter is None else jitter
             if not 0.0 < jit < 0.4:
                 raise ValueError(f"irregular sheet: jitter must lie in (0, 0.4) spacings, got {jit}")
             rng = np.random.default_rng(seed)
             pos[:, :2] += rng.uniform(-jit * a, jit * a, size=(len(pos), 2))
     else:
         raise ValueError(f"unknown lattice kind '{kind}' (square, hexagonal or irregular)")
+    if kind != "irregular" and jitter:
+        raise ValueError(f"{kind} sheet: jitter applies to irregular sheets only, got {jitter}")
 
     D = plate_stiffness(E, nu, h)
     d = pos[bonds[:, 1]] - pos[bonds[:, 0]]
@@ -227,24 +218,35 @@ def main(argv=None) -> int:
     """Command line: python -m icedem.lattice KIND NX NY SPACING THICKNESS E NU OUT.data"""
     import argparse
 
-    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("kind", choices=["square", "hexagonal", "irregular"])
-    p.add_argument("nx", type=int)
-    p.add_argument("ny", type=int)
-    p.add_argument("spacing", type=float)
-    p.add_argument("thickness", type=float)
-    p.add_argument("E", type=float)
-    p.add_argument("nu", type=float)
-    p.add_argument("out")
-    p.add_argument("--rho-ice", type=float, default=RHO_ICE)
-    p.add_argument("--jitter", type=float, default=0.0)
-    p.add_argument("--seed", type=int, default=1)
+    p = argparse.ArgumentParser(prog="python -m icedem.lattice",
+                                description="Build a bonded ice sheet as a LAMMPS data file "
+                                            "(atom_style bpm/sphere) and print its bond_coeff line "
+                                            "for bond_style ice/beam (docs/lattice.md).")
+    p.add_argument("kind", choices=["square", "hexagonal", "irregular"], help="lattice kind")
+    p.add_argument("nx", type=int, help="particles along x")
+    p.add_argument("ny", type=int, help="particles (rows) along y")
+    p.add_argument("spacing", type=float, help="lattice spacing (m)")
+    p.add_argument("thickness", type=float, help="ice thickness h (m)")
+    p.add_argument("E", type=float, help="Young's modulus of the ice (Pa)")
+    p.add_argument("nu", type=float, help="Poisson ratio (-)")
+    p.add_argument("out", help="data file to write (e.g. sheet.data)")
+    p.add_argument("--sigma-t", type=float, required=True, help="tensile strength of the bonds (Pa)")
+    p.add_argument("--tau-s", type=float, required=True, help="shear strength of the bonds (Pa)")
+    p.add_argument("--zeta", type=float, required=True, help="damping ratio of the bonds (-)")
+    p.add_argument("--rho-ice", type=float, default=RHO_ICE,
+                   help=f"ice density (kg/m^3, default {RHO_ICE:g})")
+    p.add_argument("--jitter", type=float, default=None,
+                   help="irregular sheets: largest displacement, in spacings (default 0.2)")
+    p.add_argument("--seed", type=int, default=1, help="irregular sheets: random seed (default 1)")
     args = p.parse_args(argv)
-    s = sheet(args.kind, args.nx, args.ny, args.spacing, args.thickness, args.E, args.nu,
-              rho_ice=args.rho_ice, jitter=args.jitter, seed=args.seed)
+    try:
+        s = sheet(args.kind, args.nx, args.ny, args.spacing, args.thickness, args.E, args.nu,
+                  rho_ice=args.rho_ice, jitter=args.jitter, seed=args.seed)
+    except ValueError as err:
+        p.error(str(err))
     s.write_data(args.out)
     print(f"{s.n} particles, {len(s.bonds)} bonds -> {args.out}")
-    print(f"# {s.bond_coeff()}")
+    print(s.bond_coeff(sigma_t=args.sigma_t, tau_s=args.tau_s, zeta=args.zeta))
     print(f"# D = {s.D_target:.6g} N m, lattice D = {s.D_lattice:.6g}, "
           f"characteristic length {s.info['characteristic_length']:.6g} m")
     return 0

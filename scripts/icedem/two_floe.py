@@ -22,6 +22,7 @@ import sys
 from pathlib import Path
 
 import numpy as np
+from scipy.optimize import brentq
 
 from icedem import env
 
@@ -97,17 +98,13 @@ def equilibrium_draft(h: float, nlayers: int, rho_i: float, rho_w: float) -> flo
     """Draft of a column of ``nlayers`` touching discs (diameter h/nlayers) floating freely.
 
     Archimedes on disc segments: sum_k A_seg(draft - k d) = nlayers pi r^2 rho_i/rho_w,
-    solved by bisection (independent of the deck's own bisection on theta - sin theta).
+    solved by Brent's method (independent of the deck's own bisection on theta - sin theta).
     """
     d = h / nlayers
     r = 0.5 * d
     target = nlayers * math.pi * r * r * rho_i / rho_w
-    lo, hi = 0.0, h
-    for _ in range(200):
-        mid = 0.5 * (lo + hi)
-        area = sum(segment_area(r, mid - k * d) for k in range(nlayers))
-        lo, hi = (mid, hi) if area < target else (lo, mid)
-    return 0.5 * (lo + hi)
+    return brentq(lambda draft: sum(segment_area(r, draft - k * d) for k in range(nlayers)) - target,
+                  0.0, h, xtol=1e-15 * h, rtol=4 * np.finfo(float).eps)
 
 
 def lattice(params: dict):

@@ -20,7 +20,7 @@ def test_builder_matches_mass_per_area_and_D(kind, tmp_path):
     """Every particle carries rho_i h (cell area), the section makes D_lattice = D to 1e-9, and
     the data file holds what the sheet says (LAMMPS reads it back: bpm/sphere mass = density x
     sphere volume)."""
-    s = lattice.sheet(kind, 8, 9, 2.0, 0.8, 5e9, 0.33, jitter=0.25 if kind == "irregular" else 0.0)
+    s = lattice.sheet(kind, 8, 9, 2.0, 0.8, 5e9, 0.33, jitter=0.25 if kind == "irregular" else None)
     cell = {"square": 4.0, "hexagonal": 4.0 * math.sqrt(3) / 2, "irregular": 4.0 * math.sqrt(3) / 2}[kind]
     assert s.cell_area == pytest.approx(cell)
     assert np.allclose(s.mass, lattice.RHO_ICE * 0.8 * cell)
@@ -72,7 +72,7 @@ pair_style zero {2 * a}
 pair_coeff * *
 special_bonds lj 1 1 1 coul 1 1 1
 bond_style ice/beam break no
-{s.bond_coeff(zeta=0.0)}
+{s.bond_coeff(sigma_t=1e12, tau_s=1e12, zeta=0.0)}
 group load id {ic + 1}
 fix integrate all nve/bpm/sphere
 {foundation}
@@ -163,3 +163,27 @@ def test_floating_plate_on_ice_buoyancy(make_lmp, tmp_path):
     w0 = F / (8 * math.sqrt(D * k))
     print(f"floating plate (ice/buoyancy): w0/theory = {(z_float - x[ic, 2]) / w0:.5f}")
     assert z_float - x[ic, 2] == pytest.approx(w0, rel=0.05)
+
+
+@pytest.mark.parametrize("nx,ny", [(10, 9), (7, 12)])
+def test_hexagonal_bonds_are_the_six_nearest_neighbours(nx, ny):
+    """Bond count of the hexagonal lattice: (nx-1) per row and 2nx-1 between two rows; every
+    bond one spacing long."""
+    s = lattice.sheet("hexagonal", nx, ny, 1.5, 0.5, 1e9, 0.3)
+    assert len(s.bonds) == (nx - 1) * ny + (2 * nx - 1) * (ny - 1)
+    lengths = np.linalg.norm(s.positions[s.bonds[:, 1]] - s.positions[s.bonds[:, 0]], axis=1)
+    np.testing.assert_allclose(lengths, 1.5, rtol=1e-12)
+    assert np.all(s.bonds[:, 0] < s.bonds[:, 1]) and len({tuple(b) for b in s.bonds}) == len(s.bonds)
+
+
+def test_lattice_cli_needs_the_bond_strengths(tmp_path, capsys):
+    with pytest.raises(SystemExit):
+        lattice.main(["hexagonal", "4", "4", "1.0", "0.5", "9e9", "0.3", str(tmp_path / "s.data")])
+    assert "--sigma-t" in capsys.readouterr().err
+    assert lattice.main(["hexagonal", "4", "4", "1.0", "0.5", "9e9", "0.3", str(tmp_path / "s.data"),
+                         "--sigma-t", "0.5e6", "--tau-s", "0.7e6", "--zeta", "0.1"]) == 0
+    line = [l for l in capsys.readouterr().out.splitlines() if l.startswith("bond_coeff")][0]
+    assert line.split()[2:7] == ["9000000000", "0.3", "500000", "700000", "0.1"]
+    with pytest.raises(SystemExit):
+        lattice.main(["hexagonal", "4", "4", "1.0", "0.5", "9e9", "0.3", str(tmp_path / "t.data"),
+                      "--sigma-t", "1", "--tau-s", "1", "--zeta", "0", "--jitter", "0.1"])

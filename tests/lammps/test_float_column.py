@@ -223,7 +223,7 @@ def test_bonded_sheet_floats_flat_at_the_column_draft(make_lmp, tmp_path):
     assert 1000 * 4 / 3 * math.pi * sheet.radius[0] ** 3 < sheet.mass[0]    # a sphere would sink
     data = sheet.write_data(tmp_path / "sheet.data", zhalf=6.0)
     lmp = make_lmp()
-    lmp.commands_string(bu.sheet_deck(data, sheet.bond_coeff(zeta=0.3), style_args="break no") + f"""
+    lmp.commands_string(bu.sheet_deck(data, sheet.bond_coeff(sigma_t=1e12, tau_s=1e12, zeta=0.3), style_args="break no") + f"""
 displace_atoms all ramp z 0.8 1.2 x {sheet.positions[:, 0].min()} {sheet.positions[:, 0].max()} units box
 fix g all gravity 9.81 vector 0 0 -1
 fix b all ice/buoyancy 1000 0.0 shape column {h} v_rho_i

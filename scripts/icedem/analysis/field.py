@@ -16,6 +16,7 @@ import json
 import sys
 
 import numpy as np
+from scipy.stats import binned_statistic
 
 
 def band_strain(y0, dy, bands: int = 10):
@@ -23,18 +24,16 @@ def band_strain(y0, dy, bands: int = 10):
 
     Empty bands (a coarse field cut finely) get NaN and are skipped by the gradient.
     """
-    edges = np.linspace(y0.min(), y0.max(), bands + 1)
-    idx = np.clip(np.digitize(y0, edges) - 1, 0, bands - 1)
     # band-mean position and displacement, so a uniform strain comes out exactly uniform
-    full = np.array([np.any(idx == k) for k in range(bands)])
+    (yc, mdy), _, number = binned_statistic(y0, [y0, dy], "mean", bins=bands,
+                                            range=(y0.min(), y0.max()))
+    idx = number - 1
+    full = np.isfinite(yc)
     if full.sum() < 2:
         raise ValueError("band_strain needs at least two non-empty bands")
-    centres = np.full(bands, np.nan)
+    centres = np.where(full, yc, np.nan)
     strain = np.full(bands, np.nan)
-    yc = np.array([y0[idx == k].mean() for k in range(bands) if full[k]])
-    mdy = np.array([dy[idx == k].mean() for k in range(bands) if full[k]])
-    centres[full] = yc
-    strain[full] = -np.gradient(mdy, yc)
+    strain[full] = -np.gradient(mdy[full], yc[full])
     return centres, strain, idx
 
 

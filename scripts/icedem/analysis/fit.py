@@ -1,9 +1,10 @@
 """Fit the compressive strength against thickness: F_peak = K_Ic h^(3/2).
 
 ``python -m icedem.analysis.fit TABLE.csv [--params OUT.json]``; TABLE has columns h and F_peak
-(as written by icedem.sweep). The fit is least squares through the origin in x = h^(3/2):
+(as written by icedem.sweep). The fit is least squares through the origin in x = h^(3/2) (scipy.optimize.curve_fit):
 K = sum(F x) / sum(x^2), with standard error s / sqrt(sum x^2), s^2 = sum(F - K x)^2 / (n - 1).
-A free power law F = a h^b (least squares in log-log) is given for comparison.
+A free power law F = a h^b (least squares in log-log, n - 2 degrees of freedom) is given for
+comparison.
 """
 
 from __future__ import annotations
@@ -15,6 +16,7 @@ import sys
 from pathlib import Path
 
 import numpy as np
+from scipy.optimize import curve_fit
 
 PARAMS_FORMAT = "icedem-kic-1"
 
@@ -24,18 +26,14 @@ def fit_kic(h, force) -> dict:
     f = np.asarray(force, dtype=float)
     if len(h) < 2 or np.any(h <= 0) or np.any(~np.isfinite(f)):
         raise ValueError("fit_kic needs >= 2 thicknesses > 0 and finite forces")
-    x = h ** 1.5
-    k = float(np.sum(f * x) / np.sum(x * x))
-    resid = f - k * x
-    s2 = float(np.sum(resid ** 2) / (len(h) - 1))
-    k_err = math.sqrt(s2 / float(np.sum(x * x)))
-    b, loga = np.polyfit(np.log(h), np.log(f), 1) if np.all(f > 0) else (float("nan"),) * 2
-    if len(h) > 2 and np.all(f > 0):
-        cov = np.polyfit(np.log(h), np.log(f), 1, cov=True)[1]
-        b_err = float(math.sqrt(cov[0, 0]))
-    else:
-        b_err = float("nan")
-    rel = resid / np.where(f != 0, f, 1.0)
+    (k,), kcov = curve_fit(lambda hh, kk: kk * hh ** 1.5, h, f, p0=[f[-1] / h[-1] ** 1.5])
+    k, k_err = float(k), float(math.sqrt(kcov[0, 0]))
+    b = loga = b_err = float("nan")
+    if np.all(f > 0):
+        (loga, b), cov = curve_fit(lambda lh, la, bb: la + bb * lh, np.log(h), np.log(f),
+                                   p0=[0.0, 1.5])
+        b_err = float(math.sqrt(cov[1, 1])) if len(h) > 2 else float("nan")
+    rel = (f - k * h ** 1.5) / np.where(f != 0, f, 1.0)
     return {"K_Ic": k, "K_Ic_stderr": k_err, "n": int(len(h)),
             "max_rel_residual": float(np.max(np.abs(rel))),
             "free_exponent": float(b), "free_exponent_stderr": b_err,
