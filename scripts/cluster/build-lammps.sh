@@ -32,7 +32,7 @@ PREFIX="${ICEDEM_CLUSTER_PREFIX:-$DIR/lammps$suffix}"
 SUITE="${ICEDEM_CLUSTER_SUITE:-trixie}"
 JOBS="${JOBS:-2}"
 
-# The packages the decks and tests use, and nothing else (DESIGN.md §1, §3).
+# The packages the decks and tests use, and nothing else (docs/install.md).
 PACKAGES=(GRANULAR BPM MOLECULE PLUGIN EXTRA-FIX RIGID)
 if [ "$KSPACE" = 1 ]; then PACKAGES+=(KSPACE); fi
 

@@ -14,6 +14,17 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[2]
 
 
+def repo_relative(value):
+    """A path inside the repository as a path relative to its root (for reports that are
+    committed); anything else unchanged."""
+    if isinstance(value, (str, Path)):
+        try:
+            return str(Path(value).resolve().relative_to(ROOT))
+        except ValueError:
+            return value if isinstance(value, str) else str(value)
+    return value
+
+
 def build_dir() -> Path:
     """Directory holding icedemplugin.so (ICEDEM_BUILD, else <repo>/build)."""
     return Path(os.environ.get("ICEDEM_BUILD", ROOT / "build"))

@@ -1,6 +1,7 @@
 """3D ridge-length study: run input_decks/ridge_3d for several ridge lengths and analyse it.
 
-After Muchow & Polojärvi (2024) and its ridge-length companion (../shared/references): the
+After Muchow & Polojärvi (2024) and its ridge-length companion study ("Discrete element simulations on
+pressure ridge formation: how the length-inclusion facilitates new research avenues"): the
 ridging force per ridge length F/L against the ice pushed δ, its standard deviation over a δ
 window (which grows as the ridge gets shorter), and how rubble particles come to rest and start
 moving again (MDAnalysis on the dumps).

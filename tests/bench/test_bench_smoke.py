@@ -1,4 +1,4 @@
-"""Smoke run of the benchmark harness (issue 6): ``python -m icedem.bench`` at a tiny size.
+"""Smoke run of the benchmark harness (docs/performance.md): ``python -m icedem.bench`` at a tiny size.
 
 It checks that the harness runs every scene it knows, on 1 and 2 ranks, parses LAMMPS's
 timing output and writes a well-formed report. It asserts no time and no speed ratio.

@@ -145,7 +145,7 @@ def write_ice_data(path: Path, seed: int = 7) -> None:
     path.write_text("\n".join(lines + vel) + "\n")
 
 
-# ice/beam bonds (breakable), ice/contact, ice/buoyancy, ice/drag: the contract's styles (DESIGN.md §3)
+# ice/beam bonds (breakable), ice/contact, ice/buoyancy, ice/drag: every style of the plugin
 ICE_SETUP = """units si
 atom_style bpm/sphere
 boundary f f f

@@ -1,5 +1,5 @@
 """The cluster path itself: LAMMPS from source with Open MPI, and the plugin built against its
-install through find_package(LAMMPS) with the project's own CMakeLists.txt (issue 7)."""
+install through find_package(LAMMPS) with the project's own CMakeLists.txt (docs/install.md)."""
 
 import re
 import subprocess

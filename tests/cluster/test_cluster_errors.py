@@ -1,7 +1,7 @@
 """Bad input on the cluster build: every IceDEM style stops with a LAMMPS error naming itself on
-1, 2 and 4 Open MPI ranks (error->all on all ranks; never a hang or a crash, DESIGN.md §6.4).
+1, 2 and 4 Open MPI ranks (error->all on all ranks; never a hang or a crash).
 
-The styles come from the contract (DESIGN.md §3); a style not yet registered by the plugin is
+The styles are those of the README's style table; a style not yet registered by the plugin is
 skipped, so this file follows the styles as they land on main. Each area's own, more detailed
 bad-input tests that go through ``run_mpi`` run on the cluster build too (cluster_plugin.py).
 """

@@ -1,8 +1,8 @@
 """IceDEM scenes on the cluster build. First, a block falls at 10 m/s onto a floating plate of spheres
-bonded by breakable ice/beam bonds, with ice/contact, ice/buoyancy and ice/drag (DESIGN.md §3).
+bonded by breakable ice/beam bonds, with ice/contact, ice/buoyancy and ice/drag.
 The same trajectories and the same broken bonds come out on the wheel (MPICH, 1 rank) and on the
 cluster build (Open MPI, 1, 2, 4 ranks), and a restart written on 2 ranks and read on 1 or 4
-continues the run as if it had never stopped (DESIGN.md §5). Then the same for ice/floe: 24 floes
+continues the run as if it had never stopped. Then the same for ice/floe: 24 floes
 on a converging field, failing and ridging (radius and thickness change) across rank boundaries."""
 
 import re

@@ -1,6 +1,6 @@
 """The same deterministic host-style scene (bpm/rotational bonds, bpm/spring contacts) on the
 wheel build (MPICH, 1 rank) and on the cluster build
-(Open MPI, 1, 2 and 4 ranks) gives the same trajectories to round-off (DESIGN.md §5)."""
+(Open MPI, 1, 2 and 4 ranks) gives the same trajectories to round-off."""
 
 import numpy as np
 import pytest

@@ -1,4 +1,4 @@
-"""ice/beam in parallel and across restarts (DESIGN.md §5, §6 item 3).
+"""ice/beam in parallel and across restarts (docs/bond_ice_beam.md, restart section).
 
 The scene: an irregular (jittered hexagonal) 12 x 12 sheet from icedem.lattice, clamped on a ring
 of radius 5 m and punched at its centre by a force that grows every step. Bonds break from about

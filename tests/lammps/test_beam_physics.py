@@ -1,4 +1,4 @@
-"""bond_style ice/beam inside LAMMPS against closed forms of beam theory (DESIGN.md §6 item 2).
+"""bond_style ice/beam inside LAMMPS against closed forms of beam theory (docs/bond_ice_beam.md).
 
 Chains of 1 m spheres (beam_util): E = 1 GPa, circle section R = 0.5 m unless stated.
 """

@@ -1,4 +1,4 @@
-"""A lattice sheet behaves like the floating ice plate it stands for (DESIGN.md §4), and the
+"""A lattice sheet behaves like the floating ice plate it stands for (docs/lattice.md), and the
 lattice builder (icedem.lattice) matches mass per area and bending stiffness."""
 
 import math

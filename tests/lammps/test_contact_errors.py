@@ -1,4 +1,4 @@
-"""ice/contact: every malformed input stops with an error that names the problem (issue 4)."""
+"""ice/contact: every malformed input stops with an error that names the problem."""
 
 import pytest
 

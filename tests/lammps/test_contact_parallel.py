@@ -1,4 +1,4 @@
-"""ice/contact in parallel and across restarts (issue 4; DESIGN.md §5).
+"""ice/contact in parallel and across restarts (docs/pair_ice_contact.md).
 
 A rubble pile of 288 spheres (36 frozen) with friction, plastic limit and rolling resistance,
 1000 steps: the contact history is exercised (hundreds of contacts, many plastic or sliding).

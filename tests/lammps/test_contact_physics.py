@@ -1,4 +1,4 @@
-"""pair_style ice/contact inside LAMMPS against analytic cases (issue 4, DESIGN.md §6.2)."""
+"""pair_style ice/contact inside LAMMPS against analytic cases (docs/pair_ice_contact.md)."""
 
 import math
 

@@ -1,4 +1,4 @@
-"""Floating-and-drifting scenes on 1, 2 and 4 MPI ranks, and across restarts (DESIGN.md §5).
+"""Floating-and-drifting scenes on 1, 2 and 4 MPI ranks, and across restarts.
 
 Twelve particles of several sizes on a grid that spans the box, dropped into a current under wind,
 with skin and rotational drag, drift across periodic boundaries and so across rank domains. Every

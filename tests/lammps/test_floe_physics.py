@@ -1,5 +1,5 @@
 """pair_style ice/floe inside LAMMPS: compressive failure at K_Ic h^1.5, the post-failure
-slip surface, volume-conserving ridging, healing, parallel agreement (issue 4)."""
+slip surface, volume-conserving ridging, healing, parallel agreement (docs/pair_ice_floe.md)."""
 
 import math
 

@@ -1,5 +1,5 @@
-"""The plugin loads into the engine both ways the design promises (DESIGN.md §1), and registers
-every style of the interface contract (DESIGN.md §3)."""
+"""The plugin loads into the engine both ways LAMMPS offers (plugin load, LAMMPS_PLUGIN_PATH; docs/install.md), and registers
+every style of the README's style table."""
 
 import os
 

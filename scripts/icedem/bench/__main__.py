@@ -147,7 +147,7 @@ def main(argv=None):
     meta = machine_info()
     meta["date_utc"] = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
     meta["command"] = "python -m icedem.bench " + " ".join(argv if argv is not None else sys.argv[1:])
-    meta["options"] = {k: v for k, v in vars(args).items()}
+    meta["options"] = {k: env.repo_relative(v) for k, v in vars(args).items()}
     meta["styles_present"] = {f"{c} {s}": v for (c, s), v in styles.items()}
     log(f"styles present: {meta['styles_present']}")
 

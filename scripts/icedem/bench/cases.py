@@ -27,7 +27,7 @@ class Comparison:
     denominator: str        # case id
     metric: str             # "kernel" (evaluations/s in the kernel's own section) or "loop"
     ranks: int = 1
-    target: float = None    # the target for numerator/denominator, if any
+    target: float = None    # the project's target for numerator/denominator, if any
     group: str = "ratio"    # "target", "feature" or "reference"
     note: str = ""
 

@@ -96,7 +96,7 @@ def markdown(res, json_name="performance.json"):
         w("")
 
     # ---------------------------------------------------------------- targets
-    w("## Targets (issue 6)\n")
+    w("## Targets\n")
     w("| target | measured (wall time) | CPU-normalised | by instruction count | by cycle "
       "estimate | goal | verdict (wall time) | time and cycle estimate agree (within 25 %) |\n"
       "|---|---|---|---|---|---|---|---|")
@@ -261,7 +261,7 @@ def markdown(res, json_name="performance.json"):
             w(f"- *{cases[cid]['label']}*: {cases[cid]['how']}.")
         w("")
     w("All decks: `units si`, `newton off`, `comm_modify vel yes`, `special_bonds lj 1 1 1 coul "
-      "1 1 1` for the bonded scenes (bonded pairs stay in the neighbour list, DESIGN.md §3; the "
+      "1 1 1` for the bonded scenes (bonded pairs stay in the neighbour list; the "
       "sheets have no pair style except in the ice/contact variant, where ice/contact skips the "
       "bonded pairs), `atom_style bpm/sphere` "
       "with `fix nve/bpm/sphere` for the sheets, `atom_style sphere` with `fix nve/sphere` for the "

@@ -65,5 +65,5 @@ def bench_case(text, workdir, nranks, steps, nice=0):
     run["count_start"] = marks["COUNT0"][0]
     run["count_end"] = marks["COUNT1"][0]
     run["process_wall_s"] = wall
-    run["workdir"] = str(workdir)
+    run["workdir"] = env.repo_relative(workdir)
     return run

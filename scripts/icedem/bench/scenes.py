@@ -3,7 +3,7 @@
 Each scene has a preparation deck, run once per invocation, that writes a data file, and bench
 decks that read it: so every variant of a scene (the engine's built-in style, the IceDEM style,
 the IceDEM style with a feature switched off) starts from the same configuration. All decks use
-``units si``, ``newton off`` and ``comm_modify vel yes`` (DESIGN.md §3, §5).
+``units si``, ``newton off`` and ``comm_modify vel yes``, as the pair styles require.
 
 Counting (what "evaluations" means):
 - bonds: ``compute nbond/atom`` summed over all atoms, divided by two, at the start and the end
