@@ -110,10 +110,10 @@ def main(argv=None):
     parser = argparse.ArgumentParser(prog="python -m icedem.drop_drift", description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--steps", type=int, default=30000,
-                        help="time steps of dt = 0.01 s (default 30000, i.e. 300 s)")
+                        help="time steps of dt = 0.01 s (steps, default 30000, i.e. 300 s)")
     parser.add_argument("--out", type=Path, default=env.ROOT / "input_decks" / "drop_drift" / "run",
                         help="output directory (default input_decks/drop_drift/run)")
-    parser.add_argument("--np", type=int, default=1, dest="nprocs", help="MPI ranks (default 1)")
+    parser.add_argument("--np", type=int, default=1, dest="nprocs", help="MPI ranks (count, default 1)")
     args = parser.parse_args(argv)
 
     params = dict(DEFAULTS)

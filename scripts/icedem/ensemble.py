@@ -62,9 +62,9 @@ def main(argv=None):
     parser = argparse.ArgumentParser(prog="python -m icedem.ensemble", description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--members", type=int, default=0,
-                        help="ensemble members (default: one per MPI rank)")
+                        help="ensemble members (count; default one per MPI rank)")
     parser.add_argument("--steps", type=int, default=4000,
-                        help="time steps of 0.01 s per member (default 4000, i.e. 40 s)")
+                        help="time steps of 0.01 s per member (steps, default 4000, i.e. 40 s)")
     args = parser.parse_args(argv)
 
     world = MPI.COMM_WORLD

@@ -211,14 +211,19 @@ def main(argv=None) -> int:
     parser = argparse.ArgumentParser(prog="python -m icedem.floe_scale",
                                      description=__doc__.split("\n\n")[0])
     parser.add_argument("--params", help="K_Ic parameter file (JSON from icedem.sweep)")
-    parser.add_argument("--kic", type=float, help="K_Ic value, instead of a parameter file")
-    parser.add_argument("--out", default="demo_output/floe_scale")
-    parser.add_argument("--np", type=int, default=1, dest="nprocs")
-    parser.add_argument("--bands", type=int, default=10)
-    parser.add_argument("--var", action="append", default=[], metavar="NAME=VALUE")
+    parser.add_argument("--kic", type=float,
+                        help="K_Ic instead of a parameter file (N m^-5/2, i.e. N/m per m^1.5)")
+    parser.add_argument("--out", default="demo_output/floe_scale",
+                        help="output directory (default demo_output/floe_scale)")
+    parser.add_argument("--np", type=int, default=1, dest="nprocs",
+                        help="MPI ranks per run (count, default 1)")
+    parser.add_argument("--bands", type=int, default=10,
+                        help="bands across the compression axis for the band index (count, default 10)")
+    parser.add_argument("--var", action="append", default=[], metavar="NAME=VALUE",
+                        help="any deck variable, e.g. --var nx=12 (repeatable)")
     parser.add_argument("--seeds", type=int, nargs="*",
-                        help="repeat the pair of runs for these seeds (metrics per seed and mean); "
-                             "figures from the first")
+                        help="repeat the runs for these random seeds (seeds; metrics per seed and "
+                             "their mean, figures from the first)")
     args = parser.parse_args(argv)
     try:
         kic = resolve_kic(args.params, args.kic)

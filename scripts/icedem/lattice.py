@@ -223,8 +223,8 @@ def main(argv=None) -> int:
                                             "(atom_style bpm/sphere) and print its bond_coeff line "
                                             "for bond_style ice/beam (docs/lattice.md).")
     p.add_argument("kind", choices=["square", "hexagonal", "irregular"], help="lattice kind")
-    p.add_argument("nx", type=int, help="particles along x")
-    p.add_argument("ny", type=int, help="particles (rows) along y")
+    p.add_argument("nx", type=int, help="particles along x (count)")
+    p.add_argument("ny", type=int, help="rows of particles along y (count)")
     p.add_argument("spacing", type=float, help="lattice spacing (m)")
     p.add_argument("thickness", type=float, help="ice thickness h (m)")
     p.add_argument("E", type=float, help="Young's modulus of the ice (Pa)")
@@ -236,8 +236,8 @@ def main(argv=None) -> int:
     p.add_argument("--rho-ice", type=float, default=RHO_ICE,
                    help=f"ice density (kg/m^3, default {RHO_ICE:g})")
     p.add_argument("--jitter", type=float, default=None,
-                   help="irregular sheets: largest displacement, in spacings (default 0.2)")
-    p.add_argument("--seed", type=int, default=1, help="irregular sheets: random seed (default 1)")
+                   help="irregular sheets: largest displacement (spacings, default 0.2)")
+    p.add_argument("--seed", type=int, default=1, help="irregular sheets: random seed (seed, default 1)")
     args = p.parse_args(argv)
     try:
         s = sheet(args.kind, args.nx, args.ny, args.spacing, args.thickness, args.E, args.nu,

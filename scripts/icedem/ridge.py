@@ -219,20 +219,24 @@ def plot_rest_displacements(entry: dict, path: Path) -> None:
 
 
 def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(description="3D ridge-length study (input_decks/ridge_3d).")
+    parser = argparse.ArgumentParser(prog="python -m icedem.ridge",
+                                     description="3D ridge-length study (input_decks/ridge_3d).")
     sub = parser.add_subparsers(dest="command", required=True)
     run = sub.add_parser("run", help="run the deck for each ridge length, then analyse")
-    run.add_argument("--size", choices=sorted(SIZES), default="reduced")
+    run.add_argument("--size", choices=sorted(SIZES), default="reduced",
+                     help="scene size (default reduced; full: the published sheet)")
     run.add_argument("--lengths", type=float, nargs="+", default=[60.0, 30.0, 10.0],
-                     help="ridge lengths L in m (default: 60 30 10, as published)")
-    run.add_argument("--np", type=int, default=1, help="MPI ranks per run")
-    run.add_argument("--out", type=Path, default=env.ROOT / "out" / "ridge_3d")
+                     help="ridge lengths L (m; default 60 30 10, as published)")
+    run.add_argument("--np", type=int, default=1, help="MPI ranks per run (count, default 1)")
+    run.add_argument("--out", type=Path, default=env.ROOT / "out" / "ridge_3d",
+                     help="output directory, one subdirectory per length (default out/ridge_3d)")
     run.add_argument("--set", nargs=2, action="append", default=[], metavar=("VAR", "VALUE"),
                      help="override any deck variable, e.g. --set mu 0.3")
     ana = sub.add_parser("analyse", help="force statistics, rest/reactivation and plots of finished runs")
-    ana.add_argument("root", type=Path)
+    ana.add_argument("root", type=Path, help="output directory of 'run'")
     ana.add_argument("--window", type=float, nargs=2, default=None, metavar=("LO", "HI"),
-                     help="delta window for the force statistics (default: the second half of the push)")
+                     help="window of ice pushed for the force statistics (m; default the second "
+                          "half of the push)")
     args = parser.parse_args(argv)
 
     if args.command == "run":

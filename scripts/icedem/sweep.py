@@ -267,8 +267,8 @@ def main(argv=None) -> int:
     parser.add_argument("--thicknesses", type=float, nargs="+", help="ice thicknesses (m)")
     parser.add_argument("--full", action="store_true",
                         help="the deck's default (publication-like) resolution, with dumps")
-    parser.add_argument("--jobs", type=int, default=2, help="runs side by side (default 2)")
-    parser.add_argument("--np", type=int, default=1, dest="nprocs", help="MPI ranks per run")
+    parser.add_argument("--jobs", type=int, default=2, help="runs side by side (count, default 2)")
+    parser.add_argument("--np", type=int, default=1, dest="nprocs", help="MPI ranks per run (count, default 1)")
     parser.add_argument("--var", action="append", default=[], metavar="NAME=VALUE",
                         help="any deck variable, e.g. --var nlayers=5 (repeatable)")
     parser.add_argument("--replot", action="store_true",

@@ -251,14 +251,16 @@ def main(argv=None) -> int:
         description="Two-floe 2D deck: run it, or write its lattice as a LAMMPS data file.")
     sub = parser.add_subparsers(dest="cmd", required=True)
     run = sub.add_parser("run", help="run the deck in the current directory (checks variables)")
-    run.add_argument("--deck", default=str(DECK))
+    run.add_argument("--deck", default=str(DECK), help="deck file (default input_decks/two_floe_2d)")
     run.add_argument("--var", action="append", default=[], metavar="NAME=VALUE",
                      help="deck variable (repeatable), e.g. --var h=2.0")
     data = sub.add_parser("data", help="write the two-floe lattice as a data file")
-    data.add_argument("path")
-    data.add_argument("--var", action="append", default=[], metavar="NAME=VALUE")
-    draft = sub.add_parser("draft", help="print the lattice's equilibrium draft")
-    draft.add_argument("--var", action="append", default=[], metavar="NAME=VALUE")
+    data.add_argument("path", help="data file to write (e.g. floes.data)")
+    data.add_argument("--var", action="append", default=[], metavar="NAME=VALUE",
+                      help="deck variable (repeatable), e.g. --var h=2.0")
+    draft = sub.add_parser("draft", help="print the lattice's equilibrium draft (m)")
+    draft.add_argument("--var", action="append", default=[], metavar="NAME=VALUE",
+                       help="deck variable (repeatable), e.g. --var h=2.0")
     args = parser.parse_args(argv)
     variables = {}
     for item in args.var:

@@ -55,7 +55,7 @@ def main(argv=None) -> int:
                                      description=__doc__.split("\n\n")[0])
     parser.add_argument("data", help="write_data file of the run (topology)")
     parser.add_argument("dump", help="custom dump of the run (log.lammps beside it gives dt)")
-    parser.add_argument("--bands", type=int, default=10, help="horizontal bands (default 10)")
+    parser.add_argument("--bands", type=int, default=10, help="horizontal bands (bands, default 10)")
     args = parser.parse_args(argv)
     frames = list(readers.frames(readers.universe(args.dump, args.data)))
     first, last = frames[0], frames[-1]

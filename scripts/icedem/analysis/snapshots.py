@@ -90,12 +90,13 @@ def render(data, dump, out, steps=None, titles=None, color="v_brk", level=0.0, x
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(prog="python -m icedem.analysis.snapshots",
                                      description=__doc__.split("\n\n")[0])
-    parser.add_argument("data")
-    parser.add_argument("dump")
+    parser.add_argument("data", help="write_data file of the run (topology)")
+    parser.add_argument("dump", help="custom dump of the run (log.lammps beside it gives dt)")
     parser.add_argument("out", help="PNG to write")
-    parser.add_argument("--steps", type=int, nargs="*", help="steps to draw (nearest frames)")
-    parser.add_argument("--color", default="v_brk", help="dump column for the colour")
-    parser.add_argument("--level", type=float, default=0.0, help="water level to draw")
+    parser.add_argument("--steps", type=int, nargs="*",
+                        help="time steps to draw, the nearest frames (steps; default all)")
+    parser.add_argument("--color", default="v_brk", help="dump column for the colour (default v_brk)")
+    parser.add_argument("--level", type=float, default=0.0, help="water level to draw (m, default 0)")
     args = parser.parse_args(argv)
     render(args.data, args.dump, args.out, steps=args.steps, color=args.color, level=args.level)
     print(args.out)

@@ -1,4 +1,4 @@
-"""``make bench``: throughput of the IceDEM styles against the engine's own, in one invocation.
+"""make bench: throughput of the IceDEM styles against the engine's own, in one invocation.
 
     scripts/python-ice -m icedem.bench                      the full benchmark (docs/performance.*)
     scripts/python-ice -m icedem.bench --scale 0.02 --steps 20 --md /tmp/p.md --json /tmp/p.json
@@ -29,40 +29,46 @@ def parse_args(argv=None):
     ap = argparse.ArgumentParser(prog="python -m icedem.bench", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--scale", type=float, default=1.0,
-                    help="scene size factor; 1.0 is about 10k particles per scene (default 1.0)")
+                    help="scene size factor (x; 1.0 is about 10k particles per scene, default 1.0)")
     ap.add_argument("--steps", type=int, default=None,
-                    help="timed steps per run, for every scene (default: sheet 250, pile 400)")
+                    help="timed steps per run, for every scene (steps; default sheet 250, pile 400)")
     ap.add_argument("--warmup", type=int, default=20,
-                    help="untimed steps before the timed run (default 20)")
+                    help="untimed steps before the timed run (steps, default 20)")
     ap.add_argument("--ranks", default="1,2",
                     help="MPI rank counts for the main cases, comma-separated (default 1,2)")
     ap.add_argument("--repeat", type=int, default=2,
-                    help="run every case this many times, interleaved, and keep the fastest")
+                    help="run every case this many times, interleaved, and keep the fastest "
+                         "(repeats, default 2)")
     ap.add_argument("--only", default=",".join(SCENES),
                     help=f"comma-separated subset of scenes ({', '.join(SCENES)})")
     ap.add_argument("--callgrind", choices=("yes", "no"), default="yes",
                     help="instruction counts per evaluation with valgrind (default yes)")
-    ap.add_argument("--callgrind-scale", type=float, default=0.03)
-    ap.add_argument("--callgrind-steps", type=int, default=40)
+    ap.add_argument("--callgrind-scale", type=float, default=0.03,
+                    help="scene size factor of the valgrind runs (x, default 0.03)")
+    ap.add_argument("--callgrind-steps", type=int, default=40,
+                    help="steps of each valgrind run (steps, default 40)")
     ap.add_argument("--callgrind-only", default="",
                     help="profile only the cases whose id contains this text")
     ap.add_argument("--floe-steps", type=int, default=2000,
-                    help="timed steps of the two-floe deck for the time-to-solution estimate")
+                    help="timed steps of the two-floe deck for the time-to-solution estimate "
+                         "(steps, default 2000)")
     ap.add_argument("--floe-fraction", type=float, default=0.15,
-                    help="how far into the deck's push the timed steps end (default 0.15)")
+                    help="how far into the deck's push the timed steps end (-, fraction; default 0.15)")
     ap.add_argument("--ridge-steps", type=int, default=100,
-                    help="timed steps of each full-size ridge_3d run (default 100)")
+                    help="timed steps of each full-size ridge_3d run (steps, default 100)")
     ap.add_argument("--ridge-warmup", type=int, default=50,
-                    help="untimed steps of each ridge_3d run before the timed ones (default 50)")
+                    help="untimed steps of each ridge_3d run before the timed ones (steps, default 50)")
     ap.add_argument("--decks", default=str(env.ROOT / "input_decks"),
                     help="where the decks are (default: input_decks/ of this checkout)")
-    ap.add_argument("--nice", type=int, default=0, help="run LAMMPS under nice -n N")
+    ap.add_argument("--nice", type=int, default=0, help="run LAMMPS under nice -n N (-, niceness; default 0)")
     ap.add_argument("--workdir", default=str(env.ROOT / "build" / "bench"),
                     help="scratch directory for the runs (emptied first)")
-    ap.add_argument("--md", default=str(env.ROOT / "docs" / "performance.md"))
+    ap.add_argument("--md", default=str(env.ROOT / "docs" / "performance.md"),
+                    help="report to write (default docs/performance.md)")
     ap.add_argument("--rerender", metavar="JSON",
                     help="run nothing: rewrite --md from the results in JSON (a previous run)")
-    ap.add_argument("--json", default=str(env.ROOT / "docs" / "performance.json"))
+    ap.add_argument("--json", default=str(env.ROOT / "docs" / "performance.json"),
+                    help="results to write (default docs/performance.json)")
     args = ap.parse_args(argv)
     args.ranks = sorted({int(r) for r in args.ranks.split(",") if r.strip()})
     args.only = [s.strip() for s in args.only.split(",") if s.strip()]
