@@ -34,9 +34,10 @@ system-deps:
 # any python of the venv (Jupyter included), first or after anything else.
 MPI_PRELOAD_PTH = import ctypes, os, sys; _p = os.path.join(sys.prefix, "lib", "libmpi.so.12"); os.path.exists(_p) and ctypes.CDLL(_p, mode=ctypes.RTLD_GLOBAL)
 
-$(VENV_STAMP): requirements.txt
+$(VENV_STAMP): requirements.txt pyproject.toml
 	@test -x $(VENV)/bin/python || $(PYTHON) -m venv $(VENV)
 	$(VENV)/bin/pip install -q --disable-pip-version-check -r requirements.txt
+	$(VENV)/bin/pip install -q --disable-pip-version-check --no-deps -e .
 	@echo '$(MPI_PRELOAD_PTH)' > "$$($(VENV)/bin/python -c 'import sysconfig; print(sysconfig.get_paths()["purelib"])')/icedem-mpi-preload.pth"
 	@cp requirements.txt $@
 

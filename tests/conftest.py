@@ -4,17 +4,14 @@ Run through ``make test`` (or ``scripts/python-ice -m pytest tests``), which bui
 and sets the library paths.
 """
 
-import os
 import re
-import subprocess
 from pathlib import Path
 
 import pytest
 
-from icedem import env
+from icedem import deck, env
 
 ROOT = env.ROOT
-LMP_ICE = ROOT / "scripts" / "lmp-ice"
 
 
 @pytest.fixture
@@ -86,21 +83,10 @@ def run_mpi(tmp_path):
 
     def runner(text, nprocs=1, name="run", variables=None, timeout=300, expect_fail=False):
         workdir = tmp_path / f"{name}-np{nprocs}"
-        workdir.mkdir(parents=True, exist_ok=True)
-        (workdir / "in.test").write_text(text)
-        cmd = [str(LMP_ICE), "-np", str(nprocs), "-nocite", "-in", "in.test", "-log", "log.lammps",
-               "-screen", "none"]
-        for key, value in (variables or {}).items():
-            cmd += ["-var", key, str(value)]
-        proc = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, timeout=timeout,
-                              env=dict(os.environ))
-        log_file = workdir / "log.lammps"
-        log = log_file.read_text() if log_file.exists() else ""
+        result = deck.run("test", workdir, variables, nprocs, text=text, timeout=timeout,
+                          check=not expect_fail)
         if expect_fail:
-            assert proc.returncode != 0 or "ERROR" in log, "the run was expected to fail"
-        elif proc.returncode != 0:
-            raise AssertionError(f"lmp-ice failed ({proc.returncode}):\n{proc.stdout}\n{proc.stderr}\n"
-                                 f"{log[-3000:]}")
-        return MpiRun(workdir, log)
+            assert result.returncode != 0 or "ERROR" in result.log, "the run was expected to fail"
+        return MpiRun(workdir, result.log)
 
     return runner

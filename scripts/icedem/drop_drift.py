@@ -14,19 +14,17 @@ Writes, in the output directory (default input_decks/drop_drift/run/):
 
 import argparse
 import math
-import subprocess
 import sys
 from pathlib import Path
 
 import numpy as np
 from scipy.optimize import brentq
 
-from icedem import env
+from icedem import deck, env
 from icedem.analysis import readers
 from icedem.plotting import pyplot, save_figure
 
-DECK = env.ROOT / "input_decks" / "drop_drift" / "in.drop_drift"
-DEFAULTS = {"dt": 0.01, "current": 0.3, "rho_i": 917.0, "rho_w": 1025.0}
+DEFAULTS = {k: deck.defaults("drop_drift")[k] for k in ("dt", "current", "rho_i", "rho_w")}
 
 
 def cap_volume(r, h):
@@ -51,20 +49,6 @@ def read_dump(path, dt):
     for name in ("radius", "vx", "vy", "vz"):
         columns[name] = np.array([f[name] for f in frames])
     return t, columns
-
-
-def run_deck(out, steps, nprocs, variables):
-    out.mkdir(parents=True, exist_ok=True)
-    cmd = [str(env.ROOT / "scripts" / "lmp-ice")]
-    if nprocs > 1:
-        cmd += ["-np", str(nprocs)]
-    cmd += ["-nocite", "-in", str(DECK), "-log", "log.lammps", "-screen", "none", "-var", "nsteps", str(steps)]
-    for key, value in variables.items():
-        cmd += ["-var", key, str(value)]
-    proc = subprocess.run(cmd, cwd=out, capture_output=True, text=True)
-    if proc.returncode != 0:
-        log = (out / "log.lammps").read_text() if (out / "log.lammps").exists() else ""
-        raise RuntimeError(f"drop_drift deck failed ({proc.returncode}):\n{proc.stderr}\n{log[-2000:]}")
 
 
 def analyse(out, params):
@@ -117,7 +101,7 @@ def main(argv=None):
     args = parser.parse_args(argv)
 
     params = dict(DEFAULTS)
-    run_deck(args.out, args.steps, args.nprocs, {})
+    deck.run("drop_drift", args.out, {"nsteps": args.steps}, nprocs=args.nprocs)
     t, draft, drift, want, rows = analyse(args.out, params)
     plot(args.out / "drop_drift.png", t, draft, drift, want, rows, params["current"])
 

@@ -14,19 +14,18 @@ from __future__ import annotations
 
 import argparse
 import json
-import subprocess
 import sys
 import time
 from pathlib import Path
 
 import numpy as np
 
-from icedem import env
+from icedem import deck, env
 from icedem.analysis import field
 from icedem.analysis import fit as fitmod
 from icedem.plotting import pyplot, save_figure
 
-DECK = env.ROOT / "input_decks" / "floe_scale_2d" / "in.floe_scale_2d"
+DECK = deck.path("floe_scale_2d")
 DEFAULT_PARAMS = env.ROOT / "input_decks" / "two_floe_2d" / "results" / "full" / "kic_params.json"
 DEFAULT_KIC = 1.0e6
 #: Wall stress (N/m) taken as the onset of jamming: 10 kN/m, above the rattling of a loose
@@ -52,17 +51,7 @@ def resolve_kic(params_path=None, kic=None) -> float:
 
 
 def run(out, variables: dict, nprocs: int = 1) -> Path:
-    out = Path(out)
-    out.mkdir(parents=True, exist_ok=True)
-    cmd = [str(env.ROOT / "scripts" / "lmp-ice"), "-np", str(nprocs), "-nocite", "-in", str(DECK),
-           "-log", "log.lammps", "-screen", "none"]
-    for k, v in variables.items():
-        cmd += ["-var", k, str(v)]
-    proc = subprocess.run(cmd, cwd=out, capture_output=True, text=True)
-    if proc.returncode != 0:
-        log = (out / "log.lammps").read_text()[-2000:] if (out / "log.lammps").exists() else ""
-        raise RuntimeError(f"floe_scale_2d run in {out} failed:\n{proc.stderr[-1000:]}\n{log}")
-    return out
+    return deck.run(DECK, out, variables, nprocs).workdir
 
 
 def read_record(path) -> dict:

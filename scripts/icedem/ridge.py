@@ -14,7 +14,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import subprocess
 import sys
 import time
 import warnings
@@ -23,11 +22,10 @@ from pathlib import Path
 
 import numpy as np
 
-from icedem import env, lattice
+from icedem import deck, env, lattice
 from icedem.plotting import pyplot, save_figure
 
-DECK = env.ROOT / "input_decks" / "ridge_3d" / "in.ridge_3d"
-LMP_ICE = env.ROOT / "scripts" / "lmp-ice"
+DECK = deck.path("ridge_3d")
 
 # Sizes: sheet length in x, ice pushed, dump interval. "full" is the published setup
 # (100 m sheet, 60 m pushed); "reduced" keeps the physics and shortens the push.
@@ -64,20 +62,15 @@ def run_one(outdir: Path, length: float, size: str, nprocs: int = 1, params: Dec
     variables = dict(SIZES[size], L=length, h=params.h, a=params.a, E=params.E, nu=params.nu,
                      v=params.v, dt=params.dt, W=params.section_width(), outdir=".")
     variables.update(extra or {})
-    cmd = [str(LMP_ICE), "-np", str(nprocs), "-nocite", "-in", str(DECK), "-log", "log.lammps",
-           "-screen", "none"]
-    for key, value in variables.items():
-        cmd += ["-var", key, str(value)]
-    started = time.time()
-    proc = subprocess.run(cmd, cwd=outdir, capture_output=True, text=True)
+    result = deck.run(DECK, outdir, variables, nprocs, check=False)
     (outdir / "run.json").write_text(json.dumps(
         {"L": length, "size": size, "nprocs": nprocs, "variables": variables,
-         "wall_s": time.time() - started, "returncode": proc.returncode}, indent=1))
-    if proc.returncode != 0:
-        log = (outdir / "log.lammps").read_text() if (outdir / "log.lammps").exists() else ""
-        errors = [line for line in (log + proc.stdout + proc.stderr).splitlines() if "ERROR" in line]
+         "wall_s": result.wall_s, "returncode": result.returncode}, indent=1))
+    if result.failed:
+        errors = [line for line in (result.log + result.stdout + result.stderr).splitlines()
+                  if "ERROR" in line]
         raise RuntimeError(f"ridge_3d failed for L = {length} m in {outdir}: "
-                           f"{errors[-1] if errors else proc.stderr[-2000:]}")
+                           f"{errors[-1] if errors else result.stderr[-2000:]}")
     return outdir
 
 

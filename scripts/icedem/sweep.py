@@ -49,7 +49,7 @@ def run_dir(out: Path, h: float) -> Path:
 def run_one(h: float, params: dict, out: Path, nprocs: int = 1, deck=two_floe.DECK) -> dict:
     p = dict(params, h=h)
     t0 = time.time()
-    wd = two_floe.run_deck(p, run_dir(out, h), nprocs=nprocs, deck=deck)
+    wd = two_floe.run_deck(p, run_dir(out, h), nprocs=nprocs, deck_file=deck)
     res = recmod.analyse(two_floe.read_record(wd / "record.dat"))
     res.update(two_floe.read_summary(wd / "summary.txt"))
     res.update(h=h, wall_s=time.time() - t0)

@@ -16,26 +16,18 @@ from __future__ import annotations
 
 import argparse
 import math
-import os
-import subprocess
 import sys
 from pathlib import Path
 
 import numpy as np
 from scipy.optimize import brentq
 
-from icedem import env
+from icedem import deck
 
-DECK = env.ROOT / "input_decks" / "two_floe_2d" / "in.two_floe_2d"
+DECK = deck.path("two_floe_2d")
 
-#: Deck variables and their defaults (the deck's own defaults; sources in the deck header).
-DEFAULTS = {
-    "h": 1.0, "nlayers": 4, "Lratio": 10, "gap": 0.1, "nclamp": 0, "vpush": 0.5, "dpush": 2.0,
-    "E": 2.0e9, "nu": 0.3, "sigma_t": 0.5e6, "tau_s": 0.5e6, "sigma_p": 2.0e6, "mu": 0.3,
-    "zeta_b": 0.1, "zeta_c": 0.3, "rho_i": 910.0, "rho_w": 1025.0, "Cd": 0.85, "g": 9.81,
-    "level": 0.0, "dtfactor": 0.5, "nout": 100, "ndump": 0, "nframes": 0, "nthermo": 0,
-    "settle": 0.0,
-}
+#: Deck variables and their defaults: the deck's own (its 'variable NAME index VALUE' lines)
+DEFAULTS = {k: v for k, v in deck.defaults(DECK).items() if k != "prefix"}
 
 
 class DeckError(ValueError):
@@ -199,50 +191,11 @@ def read_summary(path) -> dict:
 
 
 # ------------------------------------------------------------------------- running
-def _deck_cmdargs(p: dict) -> list:
-    args = []
-    for key, value in p.items():
-        args += ["-var", key, str(value)]
-    return args
-
-
-def run_deck(params: dict, workdir, nprocs: int = 1, deck: Path = DECK, timeout=None,
-             quiet: bool = True) -> Path:
-    """Run the deck in ``workdir`` (created) through the lammps module; return workdir.
-
-    Each run is its own process (``python -m icedem.two_floe run``), under mpirun when
-    ``nprocs > 1``, so runs can go side by side and a failing run cannot take the caller down.
-    """
-    p = check_params(params)
-    workdir = Path(workdir)
-    workdir.mkdir(parents=True, exist_ok=True)
-    p = {k: v for k, v in p.items() if k != "prefix"}
-    python_ice = env.ROOT / "scripts" / "python-ice"
-    cmd = [str(python_ice)]
-    if nprocs > 1:
-        cmd += ["-np", str(nprocs)]
-    cmd += ["-m", "icedem.two_floe", "run", "--deck", str(deck)]
-    for key, value in p.items():
-        cmd += ["--var", f"{key}={value}"]
-    proc = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, timeout=timeout)
-    (workdir / "driver.out").write_text(proc.stdout + proc.stderr)
-    if proc.returncode != 0:
-        log = workdir / "log.lammps"
-        tail = log.read_text()[-2000:] if log.exists() else ""
-        raise RuntimeError(f"two_floe_2d run in {workdir} failed ({proc.returncode}):\n"
-                           f"{proc.stderr[-2000:]}\n{tail}")
-    if not quiet:
-        print(proc.stdout)
-    return workdir
-
-
-def _run_here(deck: Path, variables: dict) -> None:
-    """Body of ``python -m icedem.two_floe run``: one deck run in the current directory."""
-    lmp = env.lammps(cmdargs=["-log", "log.lammps"] + _deck_cmdargs(variables), quiet=True)
-    try:
-        lmp.file(str(deck))
-    finally:
-        lmp.close()
+def run_deck(params: dict, workdir, nprocs: int = 1, deck_file: Path = DECK, timeout=None) -> Path:
+    """Check the variables, then run the deck in ``workdir`` (created, icedem.deck.run); return
+    workdir."""
+    p = {k: v for k, v in check_params(params).items() if k != "prefix"}
+    return deck.run(deck_file, workdir, p, nprocs, timeout=timeout).workdir
 
 
 def main(argv=None) -> int:
@@ -250,7 +203,8 @@ def main(argv=None) -> int:
         prog="python -m icedem.two_floe",
         description="Two-floe 2D deck: run it, or write its lattice as a LAMMPS data file.")
     sub = parser.add_subparsers(dest="cmd", required=True)
-    run = sub.add_parser("run", help="run the deck in the current directory (checks variables)")
+    run = sub.add_parser("run", help="check the variables, then run the deck in the current "
+                                     "directory")
     run.add_argument("--deck", default=str(DECK), help="deck file (default input_decks/two_floe_2d)")
     run.add_argument("--var", action="append", default=[], metavar="NAME=VALUE",
                      help="deck variable (repeatable), e.g. --var h=2.0")
@@ -274,7 +228,7 @@ def main(argv=None) -> int:
         print(f"ERROR: {exc}", file=sys.stderr)
         return 2
     if args.cmd == "run":
-        _run_here(Path(args.deck), {k: v for k, v in variables.items()})
+        run_deck(variables, Path.cwd(), deck_file=Path(args.deck))
     elif args.cmd == "data":
         print(write_data_file(args.path, p))
     else:

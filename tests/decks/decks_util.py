@@ -1,13 +1,6 @@
-"""Helpers for the deck tests: which IceDEM styles this build registers, and running a deck
-file through scripts/lmp-ice."""
+"""Helpers for the deck tests: the IceDEM styles the decks need, and running a deck file."""
 
-import subprocess
-
-import pytest
-
-from icedem import env
-
-LMP_ICE = env.ROOT / "scripts" / "lmp-ice"
+from icedem import deck, env
 
 _CACHE = {}
 
@@ -24,10 +17,9 @@ def have_style(kind: str, name: str) -> bool:
 
 
 def require_styles(*styles):
-    """Skip (naming the style) while a style the deck uses is not registered yet."""
+    """Fail (naming the style) when a style the deck uses is not registered: a broken build."""
     missing = [f"{k} {n}" for k, n in styles if not have_style(k, n)]
-    if missing:
-        pytest.skip(f"IceDEM style(s) not in this build yet: {', '.join(missing)}")
+    assert not missing, f"IceDEM style(s) missing from this build: {', '.join(missing)}"
 
 
 TWO_FLOE_STYLES = [("bond", "ice/beam"), ("pair", "ice/contact"), ("fix", "ice/buoyancy"),
@@ -35,12 +27,8 @@ TWO_FLOE_STYLES = [("bond", "ice/beam"), ("pair", "ice/contact"), ("fix", "ice/b
 FLOE_SCALE_STYLES = [("pair", "ice/floe"), ("fix", "ice/drag")]
 
 
-def run_deck_file(deck, workdir, variables, nprocs=1):
-    """Run a deck file with ``-var`` settings in ``workdir``; returns (process, log text)."""
-    cmd = [str(LMP_ICE), "-np", str(nprocs), "-nocite", "-in", str(deck), "-log", "log.lammps",
-           "-screen", "none"]
-    for k, v in variables.items():
-        cmd += ["-var", k, str(v)]
-    proc = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, timeout=120)
-    log = (workdir / "log.lammps").read_text() if (workdir / "log.lammps").exists() else ""
-    return proc, log
+def run_deck_file(deck_file, workdir, variables, nprocs=1):
+    """Run a deck file with ``-var`` settings in ``workdir``, failing or not; returns
+    (icedem.deck.Result, log text)."""
+    result = deck.run(deck_file, workdir, variables, nprocs, timeout=120, check=False)
+    return result, result.log

@@ -158,12 +158,10 @@ BENCH_CONTACTS = 24000
 def bench(steps=500, repeats=3):
     """Min over repeats of the user CPU time of 'steps' steps minus that of a 0-step run (the
     machine is shared, so wall time is noise); returns {config: (seconds, Mcontact-evals/s)}."""
-    import os
     import resource
-    import subprocess
     import tempfile
-    from pathlib import Path
-    lmp = Path(__file__).resolve().parents[2] / "scripts" / "lmp-ice"
+
+    from icedem import deck
     configs = {
         "ice/contact mu=0.5 sigma_p=1e5": ("ice/contact", 0.5, 1e5, "off"),
         "ice/contact mu=0.5 sigma_p=0": ("ice/contact", 0.5, 0, "off"),
@@ -175,10 +173,8 @@ def bench(steps=500, repeats=3):
 
     def cpu(text):
         with tempfile.TemporaryDirectory() as tmp:
-            (Path(tmp) / "in.bench").write_text(text)
             before = resource.getrusage(resource.RUSAGE_CHILDREN).ru_utime
-            subprocess.run([str(lmp), "-in", "in.bench", "-log", "none", "-screen", "none"],
-                           cwd=tmp, check=True, env=dict(os.environ))
+            deck.run("bench", tmp, text=text, log="none")
             return resource.getrusage(resource.RUSAGE_CHILDREN).ru_utime - before
 
     best = {}

@@ -18,17 +18,16 @@ made on purpose, with the references regenerated in the same commit:
 
 import json
 import math
-import os
-import subprocess
 import sys
 import tempfile
 from pathlib import Path
 
 import numpy as np
 
+from icedem import deck
+
 HERE = Path(__file__).resolve().parent
 GOLDEN_DIR = HERE / "golden"
-LMP_ICE = HERE.parents[1] / "scripts" / "lmp-ice"
 
 RHO_ICE = 900.0
 
@@ -318,16 +317,7 @@ def run_case(case, nprocs=1, workdir=None):
     """Run a case through scripts/lmp-ice on nprocs ranks; returns {'run0': ..., 'steps': ...}."""
     with tempfile.TemporaryDirectory() as tmp:
         work = Path(workdir) if workdir else Path(tmp)
-        work.mkdir(parents=True, exist_ok=True)
-        (work / "in.golden").write_text(deck_text(case))
-        cmd = [str(LMP_ICE), "-np", str(nprocs), "-nocite", "-in", "in.golden", "-log", "log.lammps",
-               "-screen", "none"]
-        proc = subprocess.run(cmd, cwd=work, capture_output=True, text=True, timeout=300,
-                              env=dict(os.environ))
-        if proc.returncode != 0:
-            log = (work / "log.lammps").read_text() if (work / "log.lammps").exists() else ""
-            raise RuntimeError(f"golden case {case} failed on {nprocs} rank(s):\n{proc.stdout}\n"
-                               f"{proc.stderr}\n{log[-3000:]}")
+        deck.run("golden", work, nprocs=nprocs, text=deck_text(case), timeout=300)
         return {"run0": _read_block(work, "run0"), "steps": _read_block(work, "steps")}
 
 

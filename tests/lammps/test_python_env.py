@@ -61,3 +61,16 @@ def test_two_members_on_split_communicators():
         # (measured 5e-4 and 1.2e-3), while the two drafts differ by 13 %
         assert float(depth) == pytest.approx(floating_draft(1.0, float(rho), 1025.0), rel=5e-3)
     assert float(rows[1][3]) > 1.1 * float(rows[0][3])
+
+
+def test_icedem_is_installed_in_the_venv(tmp_path):
+    """'make venv' installs the package (pip install -e .): importable from anywhere, without
+    PYTHONPATH, and its drivers are console scripts."""
+    proc = subprocess.run([sys.executable, "-c", "import icedem.deck as d; print(d.LMP_ICE)"],
+                          capture_output=True, text=True, env=_fresh_env(), cwd=tmp_path, timeout=60)
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout.strip() == str(env.ROOT / "scripts" / "lmp-ice")
+    script = os.path.join(os.path.dirname(sys.executable), "icedem-lattice")
+    out = subprocess.run([script, "--help"], capture_output=True, text=True, env=_fresh_env(),
+                         cwd=tmp_path, timeout=60)
+    assert out.returncode == 0 and "--sigma-t" in out.stdout

@@ -14,7 +14,7 @@ import math
 import re
 from pathlib import Path
 
-from icedem import env
+from icedem import deck as icedem_deck
 
 from . import logparse, runner
 
@@ -27,11 +27,6 @@ RIDGE_LENGTHS = (10.0, 30.0, 60.0)      # the study's ridge lengths L (m)
 RIDGE_SHEET_FULL = 100.0                 # full-size sheet length (m), README "full"
 RIDGE_DELTA_FULL = 60.0                  # ice pushed in the study (m)
 RIDGE_DT_PUBLISHED = 6e-6                # the study's time step (s)
-
-
-def _ridge_default(text, key):
-    m = re.search(rf"^variable\s+{key}\s+index\s+(\S+)", text, flags=re.M)
-    return float(m.group(1)) if m else None
 
 
 def ridge(decks: Path, workdir: Path, steps, warm, nice, log):
@@ -49,7 +44,7 @@ def ridge(decks: Path, workdir: Path, steps, warm, nice, log):
             note += f" (found {', '.join(found)}, but not ridge_3d/in.ridge_3d)"
         return {"status": "missing", "note": note}
     text = deck.read_text()
-    v, dt = _ridge_default(text, "v"), _ridge_default(text, "dt")
+    v, dt = icedem_deck.defaults(deck).get("v"), icedem_deck.defaults(deck).get("dt")
     split = re.compile(r"^run\s+\$\{nsteps\}\s*$", flags=re.M)
     if v is None or dt is None or len(split.findall(text)) != 1:
         return {"status": "unreadable",
@@ -106,15 +101,6 @@ def ridge(decks: Path, workdir: Path, steps, warm, nice, log):
     return res
 
 
-def deck_defaults(text):
-    out = {}
-    for key in _KEYS:
-        m = re.search(rf"^variable\s+{key}\s+index\s+(\S+)", text, flags=re.M)
-        if m:
-            out[key] = float(m.group(1))
-    return out
-
-
 def push_steps(p):
     """The deck's step count of the push, from its own formulas."""
     d = p["h"] / p["nlayers"]
@@ -139,7 +125,7 @@ def two_floe(decks: Path, workdir: Path, steps, fraction, nice, log):
                 "note": f"input_decks/{DECK_NAME}/in.{DECK_NAME} does not exist yet: the thickness "
                         "sweep is not measured"}
     text = deck.read_text()
-    p = deck_defaults(text)
+    p = {k: v for k, v in icedem_deck.defaults(deck).items() if k in _KEYS}
     if set(p) != set(_KEYS):
         return {"status": "unreadable",
                 "note": f"the deck's defaults of {sorted(set(_KEYS) - set(p))} could not be read"}
