@@ -47,10 +47,19 @@ def pct(x):
 
 
 def markdown(res, json_name="performance.json"):
+    """docs/performance.md from the results of one invocation, section by section."""
+    out = []
+    _header(res, out.append, json_name)
+    for section in (_targets, _scenes, _parallel, _features, _time_to_solution, _callgrind,
+                    _configuration, _findings):
+        section(res, out.append)
+    return "\n".join(out) + "\n"
+
+
+def _header(res, w, json_name):
+    """Title, the run's metadata table, how to read the figures, and any failures."""
     meta = res["meta"]
     o = meta["options"]
-    out = []
-    w = out.append
     w("# IceDEM performance\n")
     w("Written by `make bench` (`python -m icedem.bench`, scripts/icedem/bench/). Every figure on "
       "this page comes from runs made by that one invocation; the raw numbers, every repeat and "
@@ -83,11 +92,6 @@ def markdown(res, json_name="performance.json"):
       "callgrind on a small copy of the scene, instructions and a cycle estimate, which no "
       "other load can disturb.\n")
 
-    cases = res["cases"]
-
-    def best(cid, r=1):
-        return cases.get(cid, {}).get("best", {}).get(str(r))
-
     if res.get("failures"):
         w("## Failures\n")
         w("These runs stopped with an error; the figures that need them are missing below.\n")
@@ -95,7 +99,9 @@ def markdown(res, json_name="performance.json"):
             w(f"- {f['case']} on {f['ranks']} rank(s): `{f['error']}`")
         w("")
 
-    # ---------------------------------------------------------------- targets
+
+def _targets(res, w):
+    """The targets against the engine's built-in styles, by four measures."""
     w("## Targets\n")
     w("| target | measured (wall time) | CPU-normalised | by instruction count | by cycle "
       "estimate | goal | verdict (wall time) | time and cycle estimate agree (within 25 %) |\n"
@@ -133,7 +139,10 @@ def markdown(res, json_name="performance.json"):
       "the same for both styles and would only dilute the ratio towards 1. The whole-loop "
       "rates are in the scene tables.\n")
 
-    # ---------------------------------------------------------------- scenes
+
+def _scenes(res, w):
+    """One table per scene: every case's rates and LAMMPS's timing breakdown."""
+    cases = res["cases"]
     w("## Scenes\n")
     for name, sc in res["scenes"].items():
         kind = cases[sc["cases"][0]]["kind"] if sc["cases"] else "bond"
@@ -164,7 +173,14 @@ def markdown(res, json_name="performance.json"):
                           f"{d['neighbor_builds']} builds ({d['dangerous_builds']} dangerous)"
                           for lab, r, d in nb) + ".\n")
 
-    # ---------------------------------------------------------------- parallel
+
+def _parallel(res, w):
+    """Parallel efficiency of each case on N ranks."""
+    cases = res["cases"]
+
+    def best(cid, r=1):
+        return cases.get(cid, {}).get("best", {}).get(str(r))
+
     w("## Parallel efficiency\n")
     w("Efficiency = T(1 rank) / (N · T(N ranks)), whole-loop wall time of the same case.\n")
     w("CPU-normalised: each loop time scaled by the CPU share LAMMPS reports for that run, which "
@@ -179,7 +195,9 @@ def markdown(res, json_name="performance.json"):
           f"{g(d['cpu_use_percent']) if d else '–'} % |")
     w("")
 
-    # ---------------------------------------------------------------- features
+
+def _features(res, w):
+    """What each optional feature costs, and the built-ins' own feature costs."""
     w("## What each optional feature costs\n")
     w("A ratio above 1 is what the feature costs: kernel time per evaluation (for the bond and "
       "contact laws) or loop time per atom-step (for fixes), with the feature on over off, on "
@@ -198,7 +216,9 @@ def markdown(res, json_name="performance.json"):
               f"{g(comp.get('ir_ratio'))} | {g(comp.get('cest_ratio'))} | {how} |")
     w("")
 
-    # ---------------------------------------------------------------- time to solution
+
+def _time_to_solution(res, w):
+    """Time to solution of the decks' studies."""
     w("## Time to solution\n")
     tts = res.get("time_to_solution", {})
     for key, val in tts.items():
@@ -210,7 +230,9 @@ def markdown(res, json_name="performance.json"):
         else:
             w(f"**{key}**: {val.get('note', val.get('status'))}\n")
 
-    # ---------------------------------------------------------------- callgrind
+
+def _callgrind(res, w):
+    """Instruction counts and cycle estimates per evaluation (callgrind)."""
     w("## Instruction counts and cycle estimates (callgrind)\n")
     if res.get("callgrind_note"):
         w(res["callgrind_note"] + "\n")
@@ -253,7 +275,10 @@ def markdown(res, json_name="performance.json"):
                   f"{g(f.get('l1_misses'))} | `{short_function(f['function'])[:160]}` |")
             w("\n</details>\n")
 
-    # ---------------------------------------------------------------- how
+
+def _configuration(res, w):
+    """How each comparison is configured, and what is counted."""
+    cases = res["cases"]
     w("## How each comparison is configured\n")
     for name, sc in res["scenes"].items():
         w(f"**{name}**: parameters {_params(sc['params'])}.\n")
@@ -286,11 +311,11 @@ def markdown(res, json_name="performance.json"):
       "small scale, and it counts the plugin's own arrays only where a style reports them "
       "through `memory_usage()`.\n")
 
-    # ---------------------------------------------------------------- findings
+
+def _findings(res, w):
+    """The hand-written findings (findings.md beside this module)."""
     if FINDINGS.exists():
         w(FINDINGS.read_text())
-    return "\n".join(out) + "\n"
-
 
 def _agree(time_ratio, ir_ratio):
     if time_ratio is None or ir_ratio is None:
