@@ -9,6 +9,7 @@
 #include "domain.h"
 #include "error.h"
 #include "memory.h"
+#include "modify.h"
 #include "update.h"
 
 #include "core/buoyancy.h"
@@ -25,6 +26,7 @@ static const char *const STYLE = "Fix ice/buoyancy";
 
 FixIceBuoyancy::FixIceBuoyancy(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg)
 {
+  IceInput::require_si_units(lmp, STYLE);
   if (narg < 5)
     error->all(FLERR, "{}: missing argument(s); expected 'fix ID group ice/buoyancy rho_w level "
                "[g value] [axis y|z] [shape ...]', got {} argument(s) after the style", STYLE, narg - 3);
@@ -36,7 +38,6 @@ FixIceBuoyancy::FixIceBuoyancy(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, nar
   axis = dimension == 3 ? 2 : 1;
   rho_w.parse(lmp, STYLE, "water density rho_w (arg 4)", arg[3], IceParam::POSITIVE);
   level.parse(lmp, STYLE, "water level (arg 5)", arg[4]);
-  gravity.set_constant(9.81);
 
   int iarg = 5;
   while (iarg < narg) {
@@ -95,7 +96,7 @@ void FixIceBuoyancy::init()
     error->all(FLERR, "{} does not support run_style respa", STYLE);
   rho_w.init(lmp);
   level.init(lmp);
-  gravity.init(lmp);
+  if (gravity.is_set()) gravity.init(lmp);
   shape.init(lmp);
   apply = shape.is_column() ? &FixIceBuoyancy::apply_force<true> : &FixIceBuoyancy::apply_force<false>;
   masses_checked = false;    // masses may have been reset between runs
@@ -103,12 +104,56 @@ void FixIceBuoyancy::init()
 
 void FixIceBuoyancy::setup(int vflag)
 {
+  resolve_gravity();
   post_force(vflag);
 }
 
 void FixIceBuoyancy::min_setup(int vflag)
 {
+  resolve_gravity();
   post_force(vflag);
+}
+
+// g is the keyword g, or else that of fix gravity, or else DEFAULT_G with a warning. Resolved at
+// setup, after every fix's init, so a fix gravity defined after this fix counts too.
+void FixIceBuoyancy::resolve_gravity()
+{
+  gvec = nullptr;
+  std::string gid;
+  const char *const axis_name = axis == 1 ? "y" : "z";
+  for (auto *fix : modify->get_fix_by_style("^gravity")) {
+    int dim = -1;
+    auto *vec = static_cast<double *>(fix->extract("gvec", dim));
+    if (!vec || dim != 1) continue;
+    const double g = -vec[axis];
+    double horizontal = 0.0;
+    for (int k = 0; k < 3; k++)
+      if (k != axis) horizontal = std::max(horizontal, std::fabs(vec[k]));
+    if (!std::isfinite(g) || !(g > 0.0) || horizontal > 1e-9 * std::fabs(g))
+      error->all(FLERR, "{} {}: fix gravity {} accelerates along ({}, {}, {}), not along -{}; buoyancy acts "
+                 "along axis {}: point fix gravity along -{}, or give keyword g", STYLE, id, fix->id, vec[0],
+                 vec[1], vec[2], axis_name, axis_name, axis_name);
+    if (gvec && g != -gvec[axis])
+      error->all(FLERR, "{} {}: fix gravity {} and fix gravity {} give different g ({} and {}); give "
+                 "keyword g", STYLE, id, gid, fix->id, -gvec[axis], g);
+    if (!gvec) {
+      gvec = vec;
+      gid = fix->id;
+    }
+  }
+  if (gvec && gravity.is_set()) {
+    const double g_fix = -gvec[axis], g_key = gravity.value(lmp);
+    if (std::fabs(g_key - g_fix) > 1e-12 * std::fabs(g_fix))
+      error->all(FLERR, "{} {}: keyword g = {} differs from g = {} of fix gravity {}; give the same value, "
+                 "or leave out keyword g (the fix then takes g from fix gravity)", STYLE, id, g_key, g_fix,
+                 gid);
+  }
+  if (!gvec && !gravity.is_set() && !warned_default_g) {
+    warned_default_g = true;
+    if (comm->me == 0)
+      error->warning(FLERR, "{} {}: no fix gravity and no keyword g: using g = {} m/s^2", STYLE, id,
+                     DEFAULT_G);
+  }
 }
 
 void FixIceBuoyancy::min_post_force(int vflag)
@@ -126,7 +171,7 @@ template <bool COLUMN> void FixIceBuoyancy::apply_force()
 {
   const double rho = rho_w.value(lmp);
   const double surface = level.value(lmp);
-  const double g = gravity.value(lmp);
+  const double g = gravity.is_set() ? gravity.value(lmp) : gvec ? -gvec[axis] : DEFAULT_G;
   double height = 0.0, rho_ice = 0.0;
   if constexpr (COLUMN) {
     height = shape.height(lmp);

@@ -34,16 +34,21 @@ class FixIceBuoyancy : public Fix {
   void copy_arrays(int, int, int) override;
   void set_arrays(int) override;
   double memory_usage() override;
+  const IceShape &particle_shape() const { return shape; }
 
  private:
   static constexpr int NSUM = 4;    // energy, buoyant force, submerged measure, wet particles
+  static constexpr double DEFAULT_G = 9.81;    // m/s^2, with neither keyword g nor fix gravity
 
   void check_disc_masses(double rho_water);
+  void resolve_gravity();
   template <bool COLUMN> void apply_force();
   using ApplyFn = void (FixIceBuoyancy::*)();
   ApplyFn apply = nullptr;
 
-  IceParam rho_w, level, gravity;
+  IceParam rho_w, level, gravity;    // gravity: keyword g, if given
+  const double *gvec = nullptr;      // fix gravity's acceleration vector, if any (at setup)
+  bool warned_default_g = false;
   IceShape shape;
   int axis = 2;         // vertical axis: 1 (y) or 2 (z)
   int dimension = 3;

@@ -4,6 +4,7 @@
 
 #include "fix_ice_drag.h"
 
+#include "fix_ice_buoyancy.h"
 #include "fix_ice_store.h"
 
 #include "atom.h"
@@ -28,6 +29,7 @@ static const char *const STYLE = "Fix ice/drag";
 
 FixIceDrag::FixIceDrag(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg)
 {
+  IceInput::require_si_units(lmp, STYLE);
   if (narg < 6)
     error->all(FLERR, "{}: missing argument(s); expected 'fix ID group ice/drag rho_w Cd level "
                "[keyword values ...]', got {} argument(s) after the style", STYLE, narg - 3);
@@ -144,6 +146,7 @@ void FixIceDrag::init()
   if (rotational) rot_cr.init(lmp);
 
   shape.init(lmp);
+  check_shape_matches_buoyancy();
 
   // the shape and the optional terms are chosen here, once: a scene pays only for what it enables
   const int flags = (air ? 4 : 0) + (skin ? 2 : 0) + (rotational ? 1 : 0);
@@ -163,6 +166,24 @@ void FixIceDrag::init()
       error->warning(FLERR, "{} {}: fix {} ({}) adds forces after it; define {} after every other force "
                      "fix (gravity, ice/buoyancy, ...) so its implicit update sees all forces",
                      STYLE, id, other->id, other->style, id);
+  }
+}
+
+// buoyancy and drag on the same atoms describe one body: their shape keywords must agree
+void FixIceDrag::check_shape_matches_buoyancy()
+{
+  const int *mask = atom->mask;
+  for (auto *fix : modify->get_fix_by_style("^ice/buoyancy$")) {
+    auto *buoy = dynamic_cast<FixIceBuoyancy *>(fix);
+    if (!buoy || buoy->particle_shape().same_as(shape)) continue;
+    int mine = 0, any = 0;
+    for (int i = 0; i < atom->nlocal && !mine; i++)
+      if ((mask[i] & groupbit) && (mask[i] & fix->groupbit)) mine = 1;
+    MPI_Allreduce(&mine, &any, 1, MPI_INT, MPI_MAX, world);
+    if (any)
+      error->all(FLERR, "{} {}: keyword shape ({}) differs from that of fix ice/buoyancy {} ({}) on the same "
+                 "atoms; give both fixes the same shape", STYLE, id, shape.describe(), fix->id,
+                 buoy->particle_shape().describe());
   }
 }
 
@@ -194,7 +215,13 @@ FixIceDrag::Params FixIceDrag::evaluate() const
     p.height = shape.height(lmp);
     p.rho_ice = shape.rho_ice(lmp);
   }
-  if (dimension == 2) p.u[2] = p.wind[2] = 0.0;
+  // in 2d nothing moves along z: a variable must give 0 there, as a constant must
+  if (dimension == 2 && (p.u[2] != 0.0 || p.wind[2] != 0.0)) {
+    const bool cur = p.u[2] != 0.0;
+    error->all(FLERR, "{}: {} must be 0 in a 2d simulation, got {} (variable {})", STYLE,
+               cur ? "current uz" : "wind wz", cur ? p.u[2] : p.wind[2],
+               (cur ? current[2] : wind[2]).text().substr(2));
+  }
   return p;
 }
 

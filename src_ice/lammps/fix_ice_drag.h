@@ -51,6 +51,7 @@ class FixIceDrag : public Fix {
   template <bool COLUMN> static ApplyFn select(int flags);
   ApplyFn apply = nullptr;
   bool stored_matches(int i, double dtf) const;
+  void check_shape_matches_buoyancy();
 
   IceParam rho_w, cd, level, current[3];
   IceParam rho_air, cd_air, wind[3], skin_ch, rot_cr;

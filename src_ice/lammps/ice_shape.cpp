@@ -35,3 +35,14 @@ void IceShape::init(LAMMPS *lmp)
   column_height.init(lmp);
   column_rho.init(lmp);
 }
+
+bool IceShape::same_as(const IceShape &other) const
+{
+  return describe() == other.describe();
+}
+
+std::string IceShape::describe() const
+{
+  if (type != COLUMN) return "sphere";
+  return "column " + column_height.text() + " " + column_rho.text();
+}

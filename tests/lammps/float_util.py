@@ -116,3 +116,36 @@ def add_column(dim, atom_id, pos, radius, footprint, height, rho_i, atom_type=1)
 create_atoms {atom_type} single {x} {y} {z} units box
 set atom {atom_id} diameter {2 * radius} mass {column_mass(footprint, height, rho_i)!r}
 """
+
+
+# ---- bad input shared by ice/buoyancy and ice/drag ----
+
+# the shape keyword: one parser shared by both fixes; (keyword text, words the error must contain)
+BAD_SHAPE_CASES = [
+    ("shape", ["keyword shape needs a value", "'sphere' or 'column H rho_i'"]),
+    ("shape cube", ["unknown shape 'cube'", "'sphere' or 'column H rho_i'"]),
+    ("shape column", ["shape column needs 2 values (H rho_i)", "got 0"]),
+    ("shape column 0.5", ["shape column needs 2 values (H rho_i)", "got 1"]),
+    ("shape column 0 900", ["column height H", "must be > 0", "got 0"]),
+    ("shape column -0.5 900", ["column height H", "must be > 0", "-0.5"]),
+    ("shape column 0.5 -900", ["column ice density rho_i", "must be > 0", "-900"]),
+    ("shape column 0.5 0", ["column ice density rho_i", "must be > 0"]),
+    ("shape column thick 900", ["column height H", "number or v_name", "'thick'"]),
+    ("shape column 1e400 900", ["column height H", "finite number within the range of a double", "'1e400'"]),
+    ("shape column 0.5 v_nope\nfix nve all nve/sphere\nrun 0\n",
+     ["variable nope", "column ice density rho_i", "does not exist"]),
+    ("shape column v_hh 900\nfix nve all nve/sphere\nrun 0\n", ["column height H", "must be > 0", "variable hh"]),
+    ("shape column v_inf 900\nfix nve all nve/sphere\nrun 0\n",
+     ["column height H", "must be a finite number", "inf", "variable inf"]),
+]
+
+# equal-style variables that give what no parameter may take
+BAD_VARIABLES = "variable hh equal -1\nvariable inf equal 1e308*10\nvariable nan equal 1e308*10*0\n"
+
+# units other than si: the styles' parameters and defaults (g = 9.81) are SI
+OTHER_UNITS = ["metal", "lj", "real", "cgs"]
+
+
+def units_box(units, dim=3):
+    """A one-sphere scene (atom_style sphere) in the given units."""
+    return box(dim).replace("units si", f"units {units}") + add_particle(dim, 1, (0.0, 0.0, 0.0), 0.5, 900.0)
