@@ -45,12 +45,13 @@ static FixIceStore *find_or_add_store(LAMMPS *lmp, const std::string &style, con
   return store;
 }
 
-void ContactHistory::init(int maxpartner_)
+void ContactHistory::init(int maxpartner_, const std::string &instance)
 {
   maxpartner = maxpartner_;
-  store = find_or_add_store(lmp, style, fix_id, maxpartner * (1 + nhist),
+  const std::string id = fix_id + instance;
+  store = find_or_add_store(lmp, style, id, maxpartner * (1 + nhist),
                             "; use the maxpartner value the store was created with (the one in the restart file)");
-  state_store = find_or_add_store(lmp, style, fix_id + "_STATE", NSTATE, "");
+  state_store = find_or_add_store(lmp, style, id + "_STATE", NSTATE, "");
   full = 1;
 }
 

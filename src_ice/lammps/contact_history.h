@@ -48,8 +48,9 @@ class ContactHistory : protected Pointers {
   ContactHistory(class LAMMPS *, const std::string &style, const std::string &fix_id, int nhist);
   ~ContactHistory() override;
 
-  // find or create the stores (call from init_style); checks their widths
-  void init(int maxpartner);
+  // find or create the stores (call from init_style); checks their widths. 'instance' ends the
+  // stores' IDs, so that several instances of a style (hybrid/overlay) keep separate histories
+  void init(int maxpartner, const std::string &instance = "");
 
   // before the pair loop: prepare the hints of the pair's list; at setup and after a list
   // build, mark every stored contact of the owned atoms unseen (full bookkeeping)

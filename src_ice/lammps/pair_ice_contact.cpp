@@ -6,6 +6,7 @@
 #include "pair_ice_contact.h"
 
 #include "contact_history.h"
+#include "ice_param.h"
 #include "core/contact.h"
 #include "core/timestep.h"
 
@@ -19,16 +20,21 @@
 #include "neighbor.h"
 #include "update.h"
 
+#include <algorithm>
 #include <cfloat>
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <vector>
 
 using namespace LAMMPS_NS;
 using icedem::Vec3;
 
-PairIceContact::PairIceContact(LAMMPS *lmp) : Pair(lmp), style_name("ice/contact")
+PairIceContact::PairIceContact(LAMMPS *lmp) : PairIceContact(lmp, "ice/contact") {}
+
+PairIceContact::PairIceContact(LAMMPS *lmp, const char *style) : Pair(lmp), style_name(style)
 {
+  IceInput::require_si_units(lmp, "Pair style " + style_name);
   single_enable = 1;
   restartinfo = 1;
   writedata = 1;
@@ -86,20 +92,21 @@ void PairIceContact::allocate()
 int PairIceContact::parse_common_keyword(int narg, char **arg, int iarg)
 {
   const std::string key = arg[iarg];
+  const std::string style = "Pair style " + style_name;
   auto need = [&](int nval) {
     if (iarg + nval >= narg)
       error->all(FLERR, "Pair style {}: keyword '{}' needs {} value(s)", style_name, key, nval);
   };
   if (key == "maxpartner") {
     need(1);
-    maxpartner = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+    maxpartner = IceInput::integer(lmp, style, "keyword maxpartner", arg[iarg + 1]);
     if (maxpartner < 1 || maxpartner > 1000)
       error->all(FLERR, "Pair style {}: maxpartner must be in [1, 1000], got {}", style_name, maxpartner);
     return 2;
   }
   if (key == "dtcheck") {
     need(1);
-    dtcheck = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+    dtcheck = IceInput::logical(lmp, style, "keyword dtcheck", arg[iarg + 1]);
     return 2;
   }
   return 0;
@@ -117,15 +124,18 @@ void PairIceContact::settings(int narg, char **arg)
     const std::string key = arg[iarg];
     if (key == "rolling") {
       if (iarg + 1 >= narg) error->all(FLERR, "Pair style ice/contact: keyword 'rolling' needs a value mu_r");
-      mu_roll = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      mu_roll = IceInput::number(lmp, "Pair style ice/contact", "rolling friction mu_r", arg[iarg + 1]);
       if (mu_roll < 0.0)
         error->all(FLERR, "Pair style ice/contact: rolling friction mu_r must be >= 0, got {}", mu_roll);
       iarg += 2;
     } else if (key == "thickness") {
       if (iarg + 1 >= narg) error->all(FLERR, "Pair style ice/contact: keyword 'thickness' needs a value");
-      thickness2d = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      thickness2d = IceInput::number(lmp, "Pair style ice/contact", "keyword thickness", arg[iarg + 1]);
       if (thickness2d <= 0.0)
         error->all(FLERR, "Pair style ice/contact: thickness must be > 0, got {}", thickness2d);
+      if (domain->dimension != 2)
+        error->all(FLERR, "Pair style ice/contact: keyword thickness (the depth of a 2d contact) applies to "
+                   "2d runs only; this run is 3d, where the contact area follows from the overlap");
       iarg += 2;
     } else {
       error->all(FLERR,
@@ -145,7 +155,9 @@ void PairIceContact::parse_coeff_values(int narg, char **arg, const char *streng
                style_name, strength_symbol, narg);
   const char *names[5] = {"Young's modulus E", "Poisson ratio nu", "friction coefficient mu",
                           strength_name, "damping ratio zeta"};
-  for (int k = 0; k < 5; k++) values[k] = utils::numeric(FLERR, arg[k + 2], false, lmp);
+  for (int k = 0; k < 5; k++)
+    values[k] = IceInput::number(lmp, "Pair style " + style_name,
+                                 fmt::format("{} (pair_coeff arg {})", names[k], k + 3), arg[k + 2]);
   if (!(values[0] > 0.0))
     error->all(FLERR, "Pair style {}: {} must be > 0, got {} (pair_coeff arg 3)", style_name, names[0],
                values[0]);
@@ -262,6 +274,23 @@ void PairIceContact::check_common(int need_dimension)
   neighbor->add_request(this, NeighConst::REQ_SIZE);
 }
 
+// under pair_style hybrid/overlay this style may be listed more than once: each instance keeps its
+// own contact history, in stores named after its place among the instances ("_2" for the second),
+// the same in every run and after read_restart
+std::string PairIceContact::instance_suffix()
+{
+  if (force->pair == this) return "";
+  std::vector<Pair *> seen;
+  int mine = 0;
+  for (int k = 1; k <= 1000; k++) {
+    Pair *p = force->pair_match(style_name, 1, k);
+    if (!p || std::find(seen.begin(), seen.end(), p) != seen.end()) break;
+    seen.push_back(p);
+    if (p == this) mine = k;
+  }
+  return (seen.size() > 1 && mine > 1) ? "_" + std::to_string(mine) : "";
+}
+
 void PairIceContact::init_style()
 {
   check_common(0);
@@ -279,7 +308,7 @@ void PairIceContact::init_style()
     }
   const int rolling = mu_roll > 0.0 ? 1 : 0;
   history_active = friction || plastic;
-  history->init(maxpartner);
+  history->init(maxpartner, instance_suffix());
 
   // the code path is chosen here, once: disabled features cost nothing per pair
   static const EvalFn table[16] = {
@@ -697,8 +726,19 @@ void PairIceContact::read_restart_settings(FILE *fp)
   MPI_Bcast(&thickness2d, 1, MPI_DOUBLE, 0, world);
 }
 
+// data files hold coefficients and atoms only: the contact history is lost (called on rank 0)
+void PairIceContact::warn_history_not_written()
+{
+  if (history_active && comm->me == 0)
+    error->warning(FLERR, "Pair style {}: write_data does not store the contact history (tangential "
+                   "springs, plastic offsets{}): after read_data every contact starts afresh; use "
+                   "write_restart to continue a run", style_name,
+                   style_name == "ice/floe" ? ", failed and sliding state" : ", sliding state");
+}
+
 void PairIceContact::write_data(FILE *fp)
 {
+  warn_history_not_written();
   for (int i = 1; i <= atom->ntypes; i++)
     fmt::print(fp, "{} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g}\n", i, E[i][i], nu[i][i], mu[i][i],
                strength[i][i], zeta[i][i]);
@@ -706,6 +746,7 @@ void PairIceContact::write_data(FILE *fp)
 
 void PairIceContact::write_data_all(FILE *fp)
 {
+  warn_history_not_written();
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++) {
       if (!setflag[i][j]) mix(i, j);

@@ -61,6 +61,7 @@ class PairIceContact : public Pair {
   enum { H_XI0 = 0, H_XI1, H_XI2, H_DELTA_P, H_PLASTIC, H_SLIDING, H_NHIST };
 
  protected:
+  PairIceContact(class LAMMPS *, const char *style);    // for derived styles: their name
   std::string style_name;
   const char *strength_label = "plastic limit sigma_p";
   const char *strength_symbol = "sigma_p";
@@ -90,6 +91,8 @@ class PairIceContact : public Pair {
   void mix(int, int);
   void check_common(int need_dimension);
   void check_time_step();
+  std::string instance_suffix();
+  void warn_history_not_written();
   // upper bound of k_n / E for a type pair, from the per-type extremes gathered in setup()
   virtual double stiffness_bound(int, int);
   double *minmass = nullptr;

@@ -5,6 +5,7 @@
 #include "pair_ice_floe.h"
 
 #include "contact_history.h"
+#include "ice_param.h"
 #include "core/contact.h"
 #include "core/floe.h"
 
@@ -14,6 +15,7 @@
 #include "error.h"
 #include "force.h"
 #include "memory.h"
+#include "modify.h"
 #include "neigh_list.h"
 #include "update.h"
 
@@ -23,9 +25,8 @@
 using namespace LAMMPS_NS;
 using icedem::Vec3;
 
-PairIceFloe::PairIceFloe(LAMMPS *lmp) : PairIceContact(lmp)
+PairIceFloe::PairIceFloe(LAMMPS *lmp) : PairIceContact(lmp, "ice/floe")
 {
-  style_name = "ice/floe";
   strength_label = "fracture toughness K_Ic";
   strength_symbol = "K_Ic";
   delete history;
@@ -50,13 +51,13 @@ void PairIceFloe::settings(int narg, char **arg)
     const std::string key = arg[iarg];
     if (iarg + 1 >= narg) error->all(FLERR, "Pair style ice/floe: keyword '{}' needs a value", key);
     if (key == "rho_w" || key == "rho_i" || key == "g") {
-      const double val = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      const double val = IceInput::number(lmp, "Pair style ice/floe", key, arg[iarg + 1]);
       if (!(val > 0.0)) error->all(FLERR, "Pair style ice/floe: {} must be > 0, got {}", key, val);
       (key == "rho_w" ? rho_w : key == "rho_i" ? rho_i : gravity) = val;
     } else if (key == "ridging") {
-      ridging = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      ridging = IceInput::logical(lmp, "Pair style ice/floe", "keyword ridging", arg[iarg + 1]);
     } else if (key == "heal") {
-      heal_tau = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      heal_tau = IceInput::number(lmp, "Pair style ice/floe", "heal time tau", arg[iarg + 1]);
       if (heal_tau < 0.0)
         error->all(FLERR, "Pair style ice/floe: heal time tau must be >= 0 (0 = no healing), got {}",
                    heal_tau);
@@ -114,7 +115,8 @@ void PairIceFloe::init_style()
     for (int j = i; j <= n; j++)
       if (mu[i][j] > 0.0) friction = 1;
   history_active = 1;
-  history->init(maxpartner);
+  history->init(maxpartner, instance_suffix());
+  if (ridging) check_ridging_integrator();
 
   const int heal = heal_tau > 0.0 ? 1 : 0;
   static const FloeEvalFn table[16] = {
@@ -127,6 +129,17 @@ void PairIceFloe::init_style()
       &PairIceFloe::eval_floe<1, 1, 0, 0>, &PairIceFloe::eval_floe<1, 1, 0, 1>,
       &PairIceFloe::eval_floe<1, 1, 1, 0>, &PairIceFloe::eval_floe<1, 1, 1, 1>};
   floe_evalfn = table[friction * 8 + ridging * 4 + heal * 2 + bonds_active];
+}
+
+// ridging changes the floes' radii, so their moment of inertia must follow the current radius as a
+// disc's: fix nve/sphere with its disc keyword (the keyword itself is not visible to a plugin through
+// the public LAMMPS headers; docs/pair_ice_floe.md asks for it)
+void PairIceFloe::check_ridging_integrator()
+{
+  if (modify->get_fix_by_style("^nve/sphere").empty())
+    error->all(FLERR, "Pair style ice/floe: keyword ridging yes changes the floes' radii and needs 'fix ID group "
+               "nve/sphere disc' (it integrates rotation with the disc inertia of the current radius); no fix "
+               "nve/sphere is defined");
 }
 
 // k_n / E = min(h_i, h_j) <= min of the two types' thickest floes

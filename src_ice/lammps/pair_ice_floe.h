@@ -56,6 +56,7 @@ class PairIceFloe : public PairIceContact {
   template <int FRICTION, int RIDGE, int HEAL, int BONDS> void eval_floe();
 
   double stiffness_bound(int, int) override;
+  void check_ridging_integrator();
 };
 
 }    // namespace LAMMPS_NS
