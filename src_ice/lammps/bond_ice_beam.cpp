@@ -12,6 +12,7 @@
 #include "core/beam.h"
 #include "fix_ice_beam_breaks.h"
 #include "fix_ice_store.h"
+#include "ice_param.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -28,6 +29,8 @@
 #include <string>
 
 using namespace LAMMPS_NS;
+
+static const char *const STYLE = "Bond style ice/beam";
 using icedem::Quat;
 using icedem::Vec3;
 
@@ -69,6 +72,7 @@ struct Eval {
 
 BondIceBeam::BondIceBeam(LAMMPS *_lmp) : Bond(_lmp)
 {
+  IceInput::require_si_units(lmp, STYLE);
   partial_flag = 1;    // broken bonds keep their slot with bond type 0; neighbor skips them
   writedata = 1;
   born_matrix_enable = 0;
@@ -128,19 +132,19 @@ void BondIceBeam::settings(int narg, char **arg)
     const std::string key = arg[iarg];
     if (key == "break") {
       need(1, "yes or no");
-      break_flag = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      break_flag = IceInput::logical(lmp, STYLE, "keyword break", arg[iarg + 1]);
       iarg += 2;
     } else if (key == "timoshenko") {
       need(1, "yes or no");
-      timoshenko_flag = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      timoshenko_flag = IceInput::logical(lmp, STYLE, "keyword timoshenko", arg[iarg + 1]);
       iarg += 2;
     } else if (key == "dtcheck") {
       need(1, "yes or no");
-      dtcheck_flag = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      dtcheck_flag = IceInput::logical(lmp, STYLE, "keyword dtcheck", arg[iarg + 1]);
       iarg += 2;
     } else if (key == "simd") {
       need(1, "yes or no");
-      simd_flag = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      simd_flag = IceInput::logical(lmp, STYLE, "keyword simd", arg[iarg + 1]);
       iarg += 2;
     } else if (key == "inertia") {
       need(1, "sphere or disc");
@@ -152,7 +156,8 @@ void BondIceBeam::settings(int narg, char **arg)
       iarg += 2;
     } else if (key == "up") {
       need(3, "ux uy uz");
-      for (int k = 0; k < 3; k++) up[k] = utils::numeric(FLERR, arg[iarg + 1 + k], false, lmp);
+      for (int k = 0; k < 3; k++)
+        up[k] = IceInput::number(lmp, STYLE, fmt::format("keyword up value {}", k + 1), arg[iarg + 1 + k]);
       const double n = std::sqrt(up[0] * up[0] + up[1] * up[1] + up[2] * up[2]);
       if (n <= 0.0) error->all(FLERR, "Bond style ice/beam: the 'up' vector must not be zero");
       for (double &u : up) u /= n;
@@ -182,11 +187,14 @@ void BondIceBeam::coeff(int narg, char **arg)
   int ilo, ihi;
   utils::bounds(FLERR, arg[0], 1, atom->nbondtypes, ilo, ihi, error);
 
-  const double E_one = utils::numeric(FLERR, arg[1], false, lmp);
-  const double nu_one = utils::numeric(FLERR, arg[2], false, lmp);
-  const double st_one = utils::numeric(FLERR, arg[3], false, lmp);
-  const double ts_one = utils::numeric(FLERR, arg[4], false, lmp);
-  const double z_one = utils::numeric(FLERR, arg[5], false, lmp);
+  auto value = [&](int k, const char *name) {
+    return IceInput::number(lmp, STYLE, fmt::format("{} (bond_coeff {} arg {})", name, arg[0], k + 1), arg[k]);
+  };
+  const double E_one = value(1, "Young's modulus E");
+  const double nu_one = value(2, "Poisson ratio nu");
+  const double st_one = value(3, "tensile strength sigma_t");
+  const double ts_one = value(4, "shear strength tau_s");
+  const double z_one = value(5, "damping ratio zeta");
   if (E_one <= 0.0)
     error->all(FLERR, "Bond style ice/beam: Young's modulus E must be > 0, got {} (bond_coeff {} arg 2)",
                E_one, arg[0]);
@@ -219,15 +227,15 @@ void BondIceBeam::coeff(int narg, char **arg)
     if (shape == "circle") {
       if (iarg + 2 >= narg) error->all(FLERR, "Bond style ice/beam: 'section circle' needs a radius R");
       kind = 1;
-      a = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      a = IceInput::number(lmp, STYLE, "section circle radius R", arg[iarg + 2]);
       if (a <= 0.0) error->all(FLERR, "Bond style ice/beam: section circle radius must be > 0, got {}", a);
       iarg += 3;
     } else if (shape == "rect") {
       if (iarg + 3 >= narg)
         error->all(FLERR, "Bond style ice/beam: 'section rect' needs a width W and a height H");
       kind = 2;
-      a = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
-      b = utils::numeric(FLERR, arg[iarg + 3], false, lmp);
+      a = IceInput::number(lmp, STYLE, "section rect width W", arg[iarg + 2]);
+      b = IceInput::number(lmp, STYLE, "section rect height H", arg[iarg + 3]);
       if (a <= 0.0 || b <= 0.0)
         error->all(FLERR, "Bond style ice/beam: section rect W and H must be > 0, got {} {}", a, b);
       iarg += 4;
@@ -256,6 +264,7 @@ void BondIceBeam::coeff(int narg, char **arg)
 
 void BondIceBeam::init_style()
 {
+  IceInput::require_si_units(lmp, STYLE);    // bond_style may precede the box, and so the units command
   if (!atom->radius_flag || !atom->rmass_flag || !atom->quat_flag || !atom->omega_flag ||
       !atom->torque_flag || atom->molecular != Atom::MOLECULAR)
     error->all(FLERR,
@@ -269,6 +278,9 @@ void BondIceBeam::init_style()
   dim3 = (domain->dimension == 3) ? 1 : 0;
   if (inertia_kind < 0) inertia_factor = dim3 ? 0.4 : 0.5;
   else inertia_factor = (inertia_kind == 0) ? 0.4 : 0.5;
+  // the integrator's disc keyword is not visible here: without keyword inertia, the time-step check
+  // takes the smaller, sphere inertia, which bounds the step under either integrator
+  dt_inertia_factor = inertia_kind < 0 ? 0.4 : inertia_factor;
 
   damp_flag = 0;
   iso_all = 1;
@@ -847,8 +859,8 @@ double BondIceBeam::critical_timestep()
     const double *s = &store->values[i][slot[n] * NV];
     if (s[R0] == 0.0) continue;
     const int a = tag[i] < tag[j] ? i : j, b = (a == i) ? j : i;
-    const double Ia = inertia_factor * rmass[a] * radius[a] * radius[a];
-    const double Ib = inertia_factor * rmass[b] * radius[b] * radius[b];
+    const double Ia = dt_inertia_factor * rmass[a] * radius[a] * radius[a];
+    const double Ib = dt_inertia_factor * rmass[b] * radius[b] * radius[b];
     const double lam = icedem::bond_omega2(stiffness_of(s), s[R0], rmass[a], rmass[b], Ia, Ib, !dim3);
     const double gam = icedem::bond_damping_rate(damping_of(s), s[R0], rmass[a], rmass[b], Ia, Ib, !dim3);
     w2[i][0] += lam;

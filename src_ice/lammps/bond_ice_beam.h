@@ -80,6 +80,7 @@ class BondIceBeam : public Bond {
   // chosen at init
   int dim3 = 1, damp_flag = 0, iso_all = 1, last_choice = -1;
   double inertia_factor = 0.4;
+  double dt_inertia_factor = 0.4;    // for the critical step: inertia_factor, or 2/5 when not given
   bool need_check = true;
   bool refresh_constants = true;    // recompute per-bond constants at the first mapping of a run
 

@@ -5,6 +5,7 @@
 #include "compute_ice_beam_local.h"
 
 #include "bond_ice_beam.h"
+#include "ice_param.h"
 
 #include "atom.h"
 #include "error.h"
@@ -17,6 +18,7 @@ using namespace LAMMPS_NS;
 
 ComputeIceBeamLocal::ComputeIceBeamLocal(LAMMPS *lmp, int narg, char **arg) : Compute(lmp, narg, arg)
 {
+  IceInput::require_si_units(lmp, "Compute ice/beam/local");
   if (narg != 3)
     error->all(FLERR,
                "Compute ice/beam/local takes no arguments: compute ID group ice/beam/local (got {} extra)",

@@ -5,6 +5,7 @@
 #include "compute_ice_timestep.h"
 
 #include "bond_ice_beam.h"
+#include "ice_param.h"
 
 #include "error.h"
 #include "force.h"
@@ -14,6 +15,7 @@ using namespace LAMMPS_NS;
 
 ComputeIceTimestep::ComputeIceTimestep(LAMMPS *lmp, int narg, char **arg) : Compute(lmp, narg, arg)
 {
+  IceInput::require_si_units(lmp, "Compute ice/timestep");
   if (narg != 3)
     error->all(FLERR, "Compute ice/timestep takes no arguments: compute ID group ice/timestep (got {} extra)",
                narg - 3);

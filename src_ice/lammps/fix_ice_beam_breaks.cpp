@@ -5,6 +5,7 @@
 #include "fix_ice_beam_breaks.h"
 
 #include "bond_ice_beam.h"
+#include "ice_param.h"
 
 #include "error.h"
 #include "force.h"
@@ -17,6 +18,7 @@ using namespace LAMMPS_NS;
 
 FixIceBeamBreaks::FixIceBeamBreaks(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg)
 {
+  IceInput::require_si_units(lmp, "Fix ice/beam/breaks");
   if (narg != 3)
     error->all(FLERR, "Fix ice/beam/breaks takes no arguments: fix ID group ice/beam/breaks (got {} extra)",
                narg - 3);

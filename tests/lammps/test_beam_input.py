@@ -1,4 +1,5 @@
-"""bond_style ice/beam, its computes and fix: every malformed command is an error naming it."""
+"""bond_style ice/beam, its computes and fix: every malformed command is an error naming the style
+and the argument."""
 
 import pytest
 
@@ -33,6 +34,16 @@ create_box 1 box bond/types 1 extra/bond/per/atom 2
     ("1 1e9 0.3 1e6 1e6 0.1 section rect 1 0", "W and H must be > 0"),
     ("1 1e9 0.3 1e6 1e6 0.1 section hexagon 1", "section must be 'circle R' or 'rect W H'"),
     ("2 1e9 0.3 1e6 1e6 0.1", "Numeric index 2 is out of bounds"),
+    ("1 stiff 0.3 1e6 1e6 0.1", "Young's modulus E (bond_coeff 1 arg 2) must be a number, got 'stiff'"),
+    ("1 nan 0.3 1e6 1e6 0.1", "Young's modulus E (bond_coeff 1 arg 2) must be a number, got 'nan'"),
+    ("1 1e9 inf 1e6 1e6 0.1", "Poisson ratio nu (bond_coeff 1 arg 3) must be a number, got 'inf'"),
+    ("1 1e400 0.3 1e6 1e6 0.1", "Young's modulus E (bond_coeff 1 arg 2) must be a finite number within the range"),
+    ("1 1e9 1e-400 1e6 1e6 0.1", "Poisson ratio nu (bond_coeff 1 arg 3) must be a finite number within"),
+    ("1 1e9 0.3 1e999 1e6 0.1", "tensile strength sigma_t (bond_coeff 1 arg 4) must be a finite number within"),
+    ("1 1e9 0.3 1e6 -1e400 0.1", "shear strength tau_s (bond_coeff 1 arg 5) must be a finite number within"),
+    ("1 1e9 0.3 1e6 1e6 1e-999", "damping ratio zeta (bond_coeff 1 arg 6) must be a finite number within"),
+    ("1 1e9 0.3 1e6 1e6 0.1 section circle 1e400", "section circle radius R must be a finite number within"),
+    ("1 1e9 0.3 1e6 1e6 0.1 section rect 1 wide", "section rect height H must be a number, got 'wide'"),
 ])
 def test_bad_bond_coeff(lmp, coeff, text):
     msg = lammps_error(lmp, PRE + f"bond_style ice/beam\nbond_coeff {coeff}\n")
@@ -43,7 +54,12 @@ def test_bad_bond_coeff(lmp, coeff, text):
 
 @pytest.mark.parametrize("args,text", [
     ("break", "keyword 'break' needs 1 value"),
-    ("break maybe", "Expected boolean parameter"),
+    ("break maybe", "keyword break must be yes or no, got 'maybe'"),
+    ("timoshenko 2", "keyword timoshenko must be yes or no, got '2'"),
+    ("dtcheck sure", "keyword dtcheck must be yes or no, got 'sure'"),
+    ("simd fast", "keyword simd must be yes or no, got 'fast'"),
+    ("up 0 0 1e400", "keyword up value 3 must be a finite number within the range of a double"),
+    ("up 0 nan 1", "keyword up value 2 must be a number, got 'nan'"),
     ("timoshenko", "keyword 'timoshenko' needs"),
     ("dtcheck", "keyword 'dtcheck' needs"),
     ("inertia cube", "inertia must be 'sphere' or 'disc'"),
@@ -53,7 +69,47 @@ def test_bad_bond_coeff(lmp, coeff, text):
     ("simd", "keyword 'simd' needs"),
 ])
 def test_bad_bond_style(lmp, args, text):
-    assert text in lammps_error(lmp, PRE + f"bond_style ice/beam {args}\n")
+    msg = lammps_error(lmp, PRE + f"bond_style ice/beam {args}\n")
+    assert "Bond style ice/beam" in msg and text in msg
+
+
+# IceDEM's parameters and defaults are SI: every style, fix and compute refuses other units
+@pytest.mark.parametrize("units", ["metal", "lj", "real", "cgs"])
+@pytest.mark.parametrize("command,style", [
+    ("bond_style ice/beam", "Bond style ice/beam"),
+    ("compute c all ice/timestep", "Compute ice/timestep"),
+    ("compute c all ice/beam/local", "Compute ice/beam/local"),
+    ("fix f all ice/beam/breaks", "Fix ice/beam/breaks"),
+])
+def test_units_other_than_si_are_refused(lmp, units, command, style):
+    msg = lammps_error(lmp, PRE.replace("units si", f"units {units}") + command + "\n")
+    assert f"{style} requires 'units si'" in msg and f"got 'units {units}'" in msg
+
+
+def test_units_changed_after_bond_style_are_refused(lmp):
+    """bond_style may come before the box, and so before the units command: the run checks again."""
+    msg = lammps_error(lmp, "units si\natom_style bpm/sphere\nbond_style ice/beam\n" +
+                       PRE.replace("units si", "units metal").replace("atom_style bpm/sphere\n", "") +
+                       "create_atoms 1 single 1 1 1\nbond_coeff 1 1e9 0.3 1e6 1e6 0.0\nrun 0\n")
+    assert "Bond style ice/beam requires 'units si'" in msg and "got 'units metal'" in msg
+
+
+def critical_step_2d(make_lmp, style_args):
+    lmp = make_lmp()
+    lmp.commands_string(chain_deck(5, 2, style_args=style_args, coeff="1e6 1e6 0.2") +
+                        "compute dtc all ice/timestep\nrun 0\n")
+    return lmp.extract_compute("dtc", 0, 0)
+
+
+def test_2d_critical_step_without_inertia_keyword_holds_for_either_integrator(make_lmp):
+    """In 2d the integrator's disc keyword is not visible to the style: without keyword inertia
+    the time-step check takes the sphere inertia (2/5 m r^2), whose critical step is the smaller,
+    so it holds under fix nve/bpm/sphere with or without disc."""
+    sphere = critical_step_2d(make_lmp, "break no inertia sphere")
+    disc = critical_step_2d(make_lmp, "break no inertia disc")
+    default = critical_step_2d(make_lmp, "break no")
+    assert sphere < disc
+    assert default == sphere
 
 
 def test_wrong_atom_style(lmp):
