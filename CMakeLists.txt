@@ -127,6 +127,13 @@ add_library(icedemplugin MODULE ${ICEDEM_STYLE_SOURCES})
 target_include_directories(icedemplugin PRIVATE ${CMAKE_SOURCE_DIR}/src_ice)
 target_compile_definitions(icedemplugin PRIVATE ICEDEM_LAMMPS_VERSION="${ICEDEM_LAMMPS_VERSION}")
 target_compile_options(icedemplugin PRIVATE -Wall -Wextra -Wno-unused-parameter)
+# error messages name the source file as LAMMPS's own do, relative to the source tree
+# (src_ice/lammps/x.cpp), not by the build machine's absolute path
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag("-fmacro-prefix-map=${CMAKE_SOURCE_DIR}/=" ICEDEM_HAVE_MACRO_PREFIX_MAP)
+if(ICEDEM_HAVE_MACRO_PREFIX_MAP)
+  target_compile_options(icedemplugin PRIVATE "-fmacro-prefix-map=${CMAKE_SOURCE_DIR}/=")
+endif()
 target_link_libraries(icedemplugin PRIVATE icedem_lammps)
 set_target_properties(icedemplugin PROPERTIES PREFIX "" SUFFIX ".so")
 

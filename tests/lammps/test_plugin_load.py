@@ -33,3 +33,18 @@ def test_plugin_path_autoload(run_mpi):
     assert f"Loaded 1 plugins from {build}" in result.log
     for category, name in CONTRACT_STYLES:
         assert f"{category} style plugin {name}\n" in result.log
+
+
+@pytest.mark.parametrize("command", [
+    "fix b all ice/buoyancy -1 0",
+    "pair_style ice/contact rolling -1",
+    "fix d all ice/drag 1000 1e400 0",
+])
+def test_error_names_the_source_file_relative_to_the_source_tree(lmp, command):
+    """LAMMPS's own errors end in '(src/file.cpp:line)'; IceDEM's end in '(src_ice/...:line)', not
+    in the absolute path of the machine the plugin was built on."""
+    from conftest import lammps_error
+    lmp.commands_string("units si\natom_style sphere\nregion box block 0 1 0 1 0 1\ncreate_box 1 box\n")
+    message = lammps_error(lmp, command)
+    assert "(src_ice/lammps/" in message, message
+    assert str(env.ROOT) not in message, message
