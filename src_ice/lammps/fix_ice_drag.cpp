@@ -146,7 +146,6 @@ void FixIceDrag::init()
   if (rotational) rot_cr.init(lmp);
 
   shape.init(lmp);
-  check_shape_matches_buoyancy();
 
   // the shape and the optional terms are chosen here, once: a scene pays only for what it enables
   const int flags = (air ? 4 : 0) + (skin ? 2 : 0) + (rotational ? 1 : 0);
@@ -169,21 +168,22 @@ void FixIceDrag::init()
   }
 }
 
-// buoyancy and drag on the same atoms describe one body: their shape keywords must agree
+// buoyancy and drag on the same atoms describe one body: their shapes must agree (checked at setup,
+// when every fix has looked up its variables)
 void FixIceDrag::check_shape_matches_buoyancy()
 {
   const int *mask = atom->mask;
   for (auto *fix : modify->get_fix_by_style("^ice/buoyancy$")) {
     auto *buoy = dynamic_cast<FixIceBuoyancy *>(fix);
-    if (!buoy || buoy->particle_shape().same_as(shape)) continue;
+    if (!buoy || buoy->particle_shape().same_as(lmp, shape)) continue;
     int mine = 0, any = 0;
     for (int i = 0; i < atom->nlocal && !mine; i++)
       if ((mask[i] & groupbit) && (mask[i] & fix->groupbit)) mine = 1;
     MPI_Allreduce(&mine, &any, 1, MPI_INT, MPI_MAX, world);
     if (any)
       error->all(FLERR, "{} {}: keyword shape ({}) differs from that of fix ice/buoyancy {} ({}) on the same "
-                 "atoms; give both fixes the same shape", STYLE, id, shape.describe(), fix->id,
-                 buoy->particle_shape().describe());
+                 "atoms; give both fixes the same shape", STYLE, id, shape.describe(lmp), fix->id,
+                 buoy->particle_shape().describe(lmp));
   }
 }
 
@@ -229,6 +229,7 @@ FixIceDrag::Params FixIceDrag::evaluate() const
 // the force of this very step from the previous run (run continued, or restart), which is re-applied
 void FixIceDrag::setup(int /*vflag*/)
 {
+  check_shape_matches_buoyancy();
   (this->*apply)(0.5 * update->dt, true);
 }
 

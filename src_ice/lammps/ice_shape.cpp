@@ -6,6 +6,7 @@
 
 #include "error.h"
 #include "lammps.h"
+#include "utils.h"
 
 using namespace LAMMPS_NS;
 
@@ -36,13 +37,15 @@ void IceShape::init(LAMMPS *lmp)
   column_rho.init(lmp);
 }
 
-bool IceShape::same_as(const IceShape &other) const
+bool IceShape::same_as(LAMMPS *lmp, const IceShape &other) const
 {
-  return describe() == other.describe();
+  if (type != other.type) return false;
+  if (type != COLUMN) return true;
+  return height(lmp) == other.height(lmp) && rho_ice(lmp) == other.rho_ice(lmp);
 }
 
-std::string IceShape::describe() const
+std::string IceShape::describe(LAMMPS *lmp) const
 {
   if (type != COLUMN) return "sphere";
-  return "column " + column_height.text() + " " + column_rho.text();
+  return fmt::format("column H = {}, rho_i = {}", height(lmp), rho_ice(lmp));
 }

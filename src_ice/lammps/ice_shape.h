@@ -34,10 +34,10 @@ class IceShape {
   // column height H and ice density rho_i, now (a variable is evaluated and range-checked)
   double height(LAMMPS *lmp) const { return column_height.value(lmp); }
   double rho_ice(LAMMPS *lmp) const { return column_rho.value(lmp); }
-  // the same keyword values (numbers or variable names)
-  bool same_as(const IceShape &other) const;
-  // as given: "sphere" or "column H rho_i"
-  std::string describe() const;
+  // the same shape now: the same kind and, for columns, the same H and rho_i (variables evaluated)
+  bool same_as(LAMMPS *lmp, const IceShape &other) const;
+  // "sphere", or "column H = .., rho_i = .." with the current values
+  std::string describe(LAMMPS *lmp) const;
 
  private:
   Kind type = SPHERE;

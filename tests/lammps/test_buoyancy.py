@@ -151,7 +151,7 @@ create_atoms 1 single {-15 + 6 * n} 0 0 units box
 set atom {n} diameter {2 * r} {density_keyword} 900
 """
     return text + """
-fix b all ice/buoyancy 1000 0.0
+fix b all ice/buoyancy 1000 0.0 g 9.81
 fix nve all nve/sphere
 fix e2d all enforce2d
 run 0

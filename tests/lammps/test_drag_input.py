@@ -103,18 +103,22 @@ def test_units_other_than_si_are_refused(lmp, units):
     ("shape column 0.5 900", ""),
     ("shape column 0.5 900", "shape column 0.6 900"),
     ("shape column 0.5 900", "shape column 0.5 v_rho"),
+    ("shape column v_hh 900", "shape column 0.5 900"),
 ])
 def test_shape_differing_from_buoyancy_is_refused(lmp, buoy_shape, drag_shape):
-    lmp.commands_string(SPHERE_3D + "variable rho equal 900\n")
+    lmp.commands_string(SPHERE_3D + "variable rho equal 917\nvariable hh equal 0.6\n")
     message = lammps_error(lmp, f"fix b all ice/buoyancy 1000 0 g 9.81 {buoy_shape}\n"
                                 f"fix d all ice/drag 1000 1 0 {drag_shape}" + RUN)
     for word in [STYLE, "keyword shape", "differs from that of fix ice/buoyancy b", "same atoms"]:
         assert word in message, message
 
 
-def test_same_shape_as_buoyancy_runs(lmp):
-    lmp.commands_string(SPHERE_3D + "fix b all ice/buoyancy 1000 0 g 9.81 shape column 0.50 900\n"
-                        "fix d all ice/drag 1000 1 0 shape column 0.5 9e2" + RUN)
+@pytest.mark.parametrize("drag_shape", ["shape column 0.5 9e2", "shape column v_h 900", "shape column 0.5 v_rho"])
+def test_same_shape_as_buoyancy_runs(lmp, drag_shape):
+    """The same H and rho_i, as numbers or variables, in either fix (the drag may come first)."""
+    lmp.commands_string(SPHERE_3D + "variable h equal 0.5\nvariable rho equal 900\n"
+                        f"fix d all ice/drag 1000 1 0 {drag_shape}\n"
+                        "fix b all ice/buoyancy 1000 0 g 9.81 shape column 0.50 v_rho" + RUN)
 
 
 def test_different_shapes_on_different_atoms_run(lmp):
