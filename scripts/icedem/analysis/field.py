@@ -16,6 +16,7 @@ import json
 import sys
 
 import numpy as np
+from scipy.stats import binned_statistic
 
 
 def band_strain(y0, dy, bands: int = 10):
@@ -23,18 +24,16 @@ def band_strain(y0, dy, bands: int = 10):
 
     Empty bands (a coarse field cut finely) get NaN and are skipped by the gradient.
     """
-    edges = np.linspace(y0.min(), y0.max(), bands + 1)
-    idx = np.clip(np.digitize(y0, edges) - 1, 0, bands - 1)
     # band-mean position and displacement, so a uniform strain comes out exactly uniform
-    full = np.array([np.any(idx == k) for k in range(bands)])
+    (yc, mdy), _, number = binned_statistic(y0, [y0, dy], "mean", bins=bands,
+                                            range=(y0.min(), y0.max()))
+    idx = number - 1
+    full = np.isfinite(yc)
     if full.sum() < 2:
         raise ValueError("band_strain needs at least two non-empty bands")
-    centres = np.full(bands, np.nan)
+    centres = np.where(full, yc, np.nan)
     strain = np.full(bands, np.nan)
-    yc = np.array([y0[idx == k].mean() for k in range(bands) if full[k]])
-    mdy = np.array([dy[idx == k].mean() for k in range(bands) if full[k]])
-    centres[full] = yc
-    strain[full] = -np.gradient(mdy, yc)
+    strain[full] = -np.gradient(mdy[full], yc[full])
     return centres, strain, idx
 
 
@@ -54,12 +53,11 @@ def main(argv=None) -> int:
 
     parser = argparse.ArgumentParser(prog="python -m icedem.analysis.field",
                                      description=__doc__.split("\n\n")[0])
-    parser.add_argument("data")
-    parser.add_argument("dump")
-    parser.add_argument("--bands", type=int, default=10)
+    parser.add_argument("data", help="write_data file of the run (topology)")
+    parser.add_argument("dump", help="custom dump of the run (log.lammps beside it gives dt)")
+    parser.add_argument("--bands", type=int, default=10, help="horizontal bands (default 10)")
     args = parser.parse_args(argv)
-    u = readers.dump_universe(args.data, args.dump)
-    frames = list(readers.frames(u, args.dump))
+    frames = list(readers.frames(readers.universe(args.dump, args.data)))
     first, last = frames[0], frames[-1]
     res = localisation(first["xy"][:, 1], last["xy"][:, 1] - first["xy"][:, 1], args.bands,
                        last.get("failed"))
