@@ -6,6 +6,7 @@
 
 #include "error.h"
 #include "lammps.h"
+#include "utils.h"
 
 using namespace LAMMPS_NS;
 
@@ -34,4 +35,17 @@ void IceShape::init(LAMMPS *lmp)
   if (type != COLUMN) return;
   column_height.init(lmp);
   column_rho.init(lmp);
+}
+
+bool IceShape::same_as(LAMMPS *lmp, const IceShape &other) const
+{
+  if (type != other.type) return false;
+  if (type != COLUMN) return true;
+  return height(lmp) == other.height(lmp) && rho_ice(lmp) == other.rho_ice(lmp);
+}
+
+std::string IceShape::describe(LAMMPS *lmp) const
+{
+  if (type != COLUMN) return "sphere";
+  return fmt::format("column H = {}, rho_i = {}", height(lmp), rho_ice(lmp));
 }
