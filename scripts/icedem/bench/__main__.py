@@ -157,80 +157,110 @@ def main(argv=None):
     meta["styles_present"] = {f"{c} {s}": v for (c, s), v in styles.items()}
     log(f"styles present: {meta['styles_present']}")
 
-    scene_list = []
-    for name in args.only:
-        steps = args.steps or DEFAULT_STEPS.get(name)
-        if name in ("sheet3d", "sheet2d"):
-            scene_list.append(cases.sheet_scene(3 if name == "sheet3d" else 2, args.scale, steps,
-                                                args.warmup, args.ranks, have, workdir))
-        elif name == "pile":
-            scene_list.append(cases.pile_scene(args.scale, steps, args.warmup, args.ranks, have,
-                                               workdir))
-
     results = {"meta": meta, "scenes": {}, "cases": {}, "comparisons": [], "parallel": [],
                "callgrind": [], "time_to_solution": {}, "failures": []}
-    for sc in scene_list:
-        log(f"{sc.name}: preparing ({sc.natoms} atoms)")
-        _, prep_wall = runner.run_deck(sc.prep, workdir / sc.name / "prep", nranks=1,
-                                       nice=args.nice)
-        results["scenes"][sc.name] = {"title": sc.title, "natoms": sc.natoms,  # cases set below
-                                      "neighbour": sc.neighbour, "params": sc.params,
-                                      "prep_wall_s": prep_wall,
-                                      "cases": [c.id for c in sc.cases]}
-        raw = {c.id: {r: [] for r in c.ranks} for c in sc.cases}
-        failed = {}
-        for rep in range(args.repeat):
-            for case in sc.cases:
-                for r in case.ranks:
-                    tag = case.id.replace("/", "_") + f"_np{r}_rep{rep}"
-                    if (case.id, r) in failed:
-                        continue
-                    try:
-                        run = runner.bench_case(case.deck, workdir / sc.name / tag, r,
-                                                case.steps, nice=args.nice)
-                    except (runner.RunFailed, ValueError, KeyError) as exc:
-                        # one broken case must not take the whole benchmark down: record it
-                        failed[(case.id, r)] = str(exc)
-                        results["failures"].append({"case": case.id, "ranks": r,
-                                                    "error": _error_text(str(exc))})
-                        log(f"  {case.id} np{r}: FAILED ({_error_text(str(exc))})")
-                        continue
-                    raw[case.id][r].append(run)
-                    log(f"  {case.id} np{r}: loop {run['loop_time_s']:.3f} s, "
-                        f"CPU {run.get('cpu_use_percent')} %")
-        for case in sc.cases:
-            ok_ranks = [r for r in case.ranks if raw[case.id][r]]
-            if not ok_ranks:
-                continue
-            case.ranks = ok_ranks
-            derived = {str(r): metrics.derive(metrics.best(raw[case.id][r]), case.kind)
-                       for r in case.ranks}
-            results["cases"][case.id] = {"scene": sc.name, "label": case.label,  # ran
-                                         "family": case.family, "kind": case.kind,
-                                         "how": case.how, "steps": case.steps,
-                                         "raw": {str(r): raw[case.id][r] for r in case.ranks},
-                                         "best": derived}
-            if 1 in case.ranks:
-                for r in case.ranks:
-                    if r > 1:
-                        results["parallel"].append({
-                            "case": case.id, "ranks": r,
-                            "efficiency": metrics.parallel_efficiency(derived["1"], derived[str(r)]),
-                            "efficiency_cpu": metrics.parallel_efficiency(derived["1"],
-                                                                          derived[str(r)], True),
-                            "target": 0.85 if sc.name in ("sheet3d", "pile")
-                            and case.family == "icedem" else None})
-        results["scenes"][sc.name]["cases"] = [c.id for c in sc.cases if c.id in results["cases"]]
-        for comp in sc.comparisons:
-            num = results["cases"].get(comp.numerator, {}).get("best", {}).get(str(comp.ranks))
-            den = results["cases"].get(comp.denominator, {}).get("best", {}).get(str(comp.ranks))
-            results["comparisons"].append({
-                "name": comp.name, "numerator": comp.numerator, "denominator": comp.denominator,
-                "metric": comp.metric, "ranks": comp.ranks, "group": comp.group,
-                "target": comp.target, "value": metrics.ratio(num, den, comp.metric),
-                "value_cpu": metrics.ratio(num, den, comp.metric, cpu=True)})
+    for sc in _scenes(args, have, workdir, args.scale, args.warmup, args.ranks):
+        _run_scene(sc, args, workdir, results)
+    _dimension_ratios(results)
+    _time_to_solution(args, workdir, results)
+    if args.callgrind == "yes":
+        _callgrind(args, have, workdir / "callgrind", results)
+    _instruction_ratios(results)
 
-    # 2D against 3D: the same lattice and bond count, one bond law in each dimension
+    meta["load_average_end"] = os.getloadavg()
+    meta["bench_wall_s"] = time.time() - t_start
+    if results["failures"]:
+        log(f"{len(results['failures'])} run(s) failed; see the Failures section of {args.md}")
+    Path(args.json).parent.mkdir(parents=True, exist_ok=True)
+    Path(args.json).write_text(json.dumps(results, indent=1, default=str) + "\n")
+    Path(args.md).parent.mkdir(parents=True, exist_ok=True)
+    Path(args.md).write_text(report.markdown(results, json_name=Path(args.json).name))
+    log(f"wrote {args.md} and {args.json} ({meta['bench_wall_s']:.0f} s)")
+    return results
+
+
+def _scenes(args, have, workdir, scale, warmup, ranks, steps=None):
+    """The sheet and pile scenes of --only, at this scale and these ranks."""
+    out = []
+    for name in args.only:
+        n = steps or args.steps or DEFAULT_STEPS.get(name)
+        if name in ("sheet3d", "sheet2d"):
+            out.append(cases.sheet_scene(3 if name == "sheet3d" else 2, scale, n, warmup, ranks,
+                                         have, workdir))
+        elif name == "pile":
+            out.append(cases.pile_scene(scale, n, warmup, ranks, have, workdir))
+    return out
+
+
+def _record_failure(results, case, ranks, exc):
+    results["failures"].append({"case": case, "ranks": ranks, "error": _error_text(str(exc))})
+
+
+def _run_scene(sc, args, workdir, results):
+    """Prepare a scene, run each case repeat times on each rank count (interleaved), keep the
+    fastest run of each, and derive the scene's parallel efficiencies and comparisons."""
+    log(f"{sc.name}: preparing ({sc.natoms} atoms)")
+    _, prep_wall = runner.run_deck(sc.prep, workdir / sc.name / "prep", nranks=1,
+                                   nice=args.nice)
+    results["scenes"][sc.name] = {"title": sc.title, "natoms": sc.natoms,  # cases set below
+                                  "neighbour": sc.neighbour, "params": sc.params,
+                                  "prep_wall_s": prep_wall,
+                                  "cases": [c.id for c in sc.cases]}
+    raw = {c.id: {r: [] for r in c.ranks} for c in sc.cases}
+    failed = {}
+    for rep in range(args.repeat):
+        for case in sc.cases:
+            for r in case.ranks:
+                tag = case.id.replace("/", "_") + f"_np{r}_rep{rep}"
+                if (case.id, r) in failed:
+                    continue
+                try:
+                    run = runner.bench_case(case.deck, workdir / sc.name / tag, r,
+                                            case.steps, nice=args.nice)
+                except (runner.RunFailed, ValueError, KeyError) as exc:
+                    # one broken case must not take the whole benchmark down: record it
+                    failed[(case.id, r)] = str(exc)
+                    _record_failure(results, case.id, r, exc)
+                    log(f"  {case.id} np{r}: FAILED ({_error_text(str(exc))})")
+                    continue
+                raw[case.id][r].append(run)
+                log(f"  {case.id} np{r}: loop {run['loop_time_s']:.3f} s, "
+                    f"CPU {run.get('cpu_use_percent')} %")
+    for case in sc.cases:
+        ok_ranks = [r for r in case.ranks if raw[case.id][r]]
+        if not ok_ranks:
+            continue
+        case.ranks = ok_ranks
+        derived = {str(r): metrics.derive(metrics.best(raw[case.id][r]), case.kind)
+                   for r in case.ranks}
+        results["cases"][case.id] = {"scene": sc.name, "label": case.label,  # ran
+                                     "family": case.family, "kind": case.kind,
+                                     "how": case.how, "steps": case.steps,
+                                     "raw": {str(r): raw[case.id][r] for r in case.ranks},
+                                     "best": derived}
+        if 1 in case.ranks:
+            for r in case.ranks:
+                if r > 1:
+                    results["parallel"].append({
+                        "case": case.id, "ranks": r,
+                        "efficiency": metrics.parallel_efficiency(derived["1"], derived[str(r)]),
+                        "efficiency_cpu": metrics.parallel_efficiency(derived["1"],
+                                                                      derived[str(r)], True),
+                        "target": 0.85 if sc.name in ("sheet3d", "pile")
+                        and case.family == "icedem" else None})
+    results["scenes"][sc.name]["cases"] = [c.id for c in sc.cases if c.id in results["cases"]]
+    for comp in sc.comparisons:
+        num = results["cases"].get(comp.numerator, {}).get("best", {}).get(str(comp.ranks))
+        den = results["cases"].get(comp.denominator, {}).get("best", {}).get(str(comp.ranks))
+        results["comparisons"].append({
+            "name": comp.name, "numerator": comp.numerator, "denominator": comp.denominator,
+            "metric": comp.metric, "ranks": comp.ranks, "group": comp.group,
+            "target": comp.target, "value": metrics.ratio(num, den, comp.metric),
+            "value_cpu": metrics.ratio(num, den, comp.metric, cpu=True)})
+
+
+def _dimension_ratios(results):
+    """2D against 3D: the same lattice and bond count, one bond law in each dimension."""
     for fam, cid in (("icedem", "ice-beam"), ("engine", "bpm-rotational")):
         a = results["cases"].get(f"sheet2d/{cid}", {}).get("best", {}).get("1")
         b = results["cases"].get(f"sheet3d/{cid}", {}).get("best", {}).get("1")
@@ -242,6 +272,9 @@ def main(argv=None):
                 "target": None, "value": metrics.ratio(a, b, "cost"),
                 "value_cpu": metrics.ratio(a, b, "cost", cpu=True)})
 
+
+def _time_to_solution(args, workdir, results):
+    """The decks' studies, timed at their own sizes (bench/solution.py)."""
     if "two_floe" in args.only:
         log("two-floe: time to solution")
         try:
@@ -251,8 +284,7 @@ def main(argv=None):
         except (runner.RunFailed, ValueError, KeyError) as exc:
             results["time_to_solution"]["two_floe_2d"] = {
                 "status": "failed", "note": f"the two-floe deck failed: {_error_text(str(exc))}"}
-            results["failures"].append({"case": "two_floe_2d", "ranks": 1,
-                                        "error": _error_text(str(exc))})
+            _record_failure(results, "two_floe_2d", 1, exc)
     if "ridge" in args.only:
         log("ridge_3d: time to solution")
         try:
@@ -262,43 +294,37 @@ def main(argv=None):
         except (runner.RunFailed, ValueError, KeyError) as exc:
             results["time_to_solution"]["ridge_3d"] = {
                 "status": "failed", "note": f"the ridge deck failed: {_error_text(str(exc))}"}
-            results["failures"].append({"case": "ridge_3d", "ranks": 1,
-                                        "error": _error_text(str(exc))})
+            _record_failure(results, "ridge_3d", 1, exc)
 
-    if args.callgrind == "yes":
-        if not callgrind.available():
-            results["callgrind_note"] = "valgrind/callgrind_annotate not found: skipped"
-        else:
-            cg_dir = workdir / "callgrind"
-            cg_scenes = []
-            for dim in (3, 2):
-                if f"sheet{dim}d" in args.only:
-                    cg_scenes.append(cases.sheet_scene(dim, args.callgrind_scale,
-                                                       args.callgrind_steps, 0, [1], have, cg_dir))
-            if "pile" in args.only:
-                cg_scenes.append(cases.pile_scene(args.callgrind_scale, args.callgrind_steps, 0,
-                                                  [1], have, cg_dir))
-            for sc in cg_scenes:
-                runner.run_deck(sc.prep, cg_dir / sc.name / "prep", nranks=1, nice=args.nice)
-                for case in sc.cases:
-                    if args.callgrind_only and args.callgrind_only not in case.id:
-                        continue
-                    if case.id not in results["cases"]:
-                        continue  # it failed (or did not run) in the timed part
-                    log(f"callgrind {case.id}")
-                    try:
-                        res = callgrind.profile_case(case, cg_dir / case.id.replace("/", "_"), 0,
-                                                     args.callgrind_steps)
-                    except (runner.RunFailed, ValueError, KeyError) as exc:
-                        results["failures"].append({"case": f"callgrind {case.id}", "ranks": 1,
-                                                    "error": _error_text(str(exc))})
-                        continue
-                    res["scale"] = args.callgrind_scale
-                    res["label"] = case.label
-                    res["family"] = case.family
-                    results["callgrind"].append(res)
 
-    # the same ratios by instruction count, where callgrind profiled both sides
+def _callgrind(args, have, cg_dir, results):
+    """Instruction counts of a small copy of each scene, for every case that ran timed."""
+    if not callgrind.available():
+        results["callgrind_note"] = "valgrind/callgrind_annotate not found: skipped"
+        return
+    for sc in _scenes(args, have, cg_dir, args.callgrind_scale, 0, [1], args.callgrind_steps):
+        runner.run_deck(sc.prep, cg_dir / sc.name / "prep", nranks=1, nice=args.nice)
+        for case in sc.cases:
+            if args.callgrind_only and args.callgrind_only not in case.id:
+                continue
+            if case.id not in results["cases"]:
+                continue  # it failed (or did not run) in the timed part
+            log(f"callgrind {case.id}")
+            try:
+                res = callgrind.profile_case(case, cg_dir / case.id.replace("/", "_"), 0,
+                                             args.callgrind_steps)
+            except (runner.RunFailed, ValueError, KeyError) as exc:
+                _record_failure(results, f"callgrind {case.id}", 1, exc)
+                continue
+            res["scale"] = args.callgrind_scale
+            res["label"] = case.label
+            res["family"] = case.family
+            results["callgrind"].append(res)
+
+
+def _instruction_ratios(results):
+    """The same ratios by instruction count and cycle estimate, where callgrind profiled both
+    sides."""
     ir = {c["case"]: c for c in results["callgrind"]}
     for comp in results["comparisons"]:
         a, b = ir.get(comp["numerator"]), ir.get(comp["denominator"])
@@ -318,17 +344,6 @@ def main(argv=None):
                 y = sum(b[k] or 0 for k in per_step)
                 if x and y:
                     comp[key] = x / y
-
-    meta["load_average_end"] = os.getloadavg()
-    meta["bench_wall_s"] = time.time() - t_start
-    if results["failures"]:
-        log(f"{len(results['failures'])} run(s) failed; see the Failures section of {args.md}")
-    Path(args.json).parent.mkdir(parents=True, exist_ok=True)
-    Path(args.json).write_text(json.dumps(results, indent=1, default=str) + "\n")
-    Path(args.md).parent.mkdir(parents=True, exist_ok=True)
-    Path(args.md).write_text(report.markdown(results, json_name=Path(args.json).name))
-    log(f"wrote {args.md} and {args.json} ({meta['bench_wall_s']:.0f} s)")
-    return results
 
 
 if __name__ == "__main__":
