@@ -94,13 +94,14 @@ def _command(nprocs, wrapper):
 
 def run(deck, workdir, variables: dict | None = None, nprocs: int = 1, *, text: str | None = None,
         timeout: float | None = None, log: str = "log.lammps", check: bool = True, nice: int = 0,
-        wrapper: list | None = None, args: list | None = None) -> Result:
+        wrapper: list | None = None, args: list | None = None, cite: str | None = None) -> Result:
     """Run a deck in ``workdir`` (created) with ``-var`` settings on ``nprocs`` ranks.
 
     ``deck`` is a deck name or an input file; with ``text`` the input is that text instead,
     written to ``workdir/in.<deck>`` (the benchmark's edited decks, the tests' small scenes).
     ``check``: raise :class:`RunFailed` when the run fails. ``nice``: run under nice -n N.
     ``wrapper``: words before lmp (valgrind; serial only). ``args``: more lmp arguments.
+    ``cite``: write the papers of the styles used to this file (LAMMPS's -cite); default none.
     """
     workdir = Path(workdir)
     workdir.mkdir(parents=True, exist_ok=True)
@@ -110,7 +111,8 @@ def run(deck, workdir, variables: dict | None = None, nprocs: int = 1, *, text: 
     else:
         input_file = path(deck).resolve()
     cmd, run_env = _command(nprocs, wrapper)
-    cmd += ["-nocite", "-in", str(input_file), "-log", log, "-screen", "none"]
+    cmd += (["-cite", cite] if cite else ["-nocite"])
+    cmd += ["-in", str(input_file), "-log", log, "-screen", "none"]
     for key, value in (variables or {}).items():
         cmd += ["-var", str(key), str(value)]
     cmd += list(args or [])

@@ -12,6 +12,7 @@
 #include "core/beam.h"
 #include "fix_ice_beam_breaks.h"
 #include "fix_ice_store.h"
+#include "ice_cite.h"
 #include "ice_param.h"
 
 #include "atom.h"
@@ -73,6 +74,7 @@ struct Eval {
 BondIceBeam::BondIceBeam(LAMMPS *_lmp) : Bond(_lmp)
 {
   IceInput::require_si_units(lmp, STYLE);
+  IceCite::add(lmp, IceCite::BEAM);
   partial_flag = 1;    // broken bonds keep their slot with bond type 0; neighbor skips them
   writedata = 1;
   born_matrix_enable = 0;

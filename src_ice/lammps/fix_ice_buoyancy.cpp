@@ -4,6 +4,8 @@
 
 #include "fix_ice_buoyancy.h"
 
+#include "ice_cite.h"
+
 #include "atom.h"
 #include "comm.h"
 #include "domain.h"
@@ -27,6 +29,7 @@ static const char *const STYLE = "Fix ice/buoyancy";
 FixIceBuoyancy::FixIceBuoyancy(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg)
 {
   IceInput::require_si_units(lmp, STYLE);
+  IceCite::add(lmp, IceCite::WATER);
   if (narg < 5)
     error->all(FLERR, "{}: missing argument(s); expected 'fix ID group ice/buoyancy rho_w level "
                "[g value] [axis y|z] [shape ...]', got {} argument(s) after the style", STYLE, narg - 3);

@@ -4,6 +4,8 @@
 
 #include "fix_ice_drag.h"
 
+#include "ice_cite.h"
+
 #include "fix_ice_buoyancy.h"
 #include "fix_ice_store.h"
 
@@ -30,6 +32,7 @@ static const char *const STYLE = "Fix ice/drag";
 FixIceDrag::FixIceDrag(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg)
 {
   IceInput::require_si_units(lmp, STYLE);
+  IceCite::add(lmp, IceCite::WATER);
   if (narg < 6)
     error->all(FLERR, "{}: missing argument(s); expected 'fix ID group ice/drag rho_w Cd level "
                "[keyword values ...]', got {} argument(s) after the style", STYLE, narg - 3);

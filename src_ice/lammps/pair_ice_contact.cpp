@@ -6,6 +6,7 @@
 #include "pair_ice_contact.h"
 
 #include "contact_history.h"
+#include "ice_cite.h"
 #include "ice_param.h"
 #include "core/contact.h"
 #include "core/timestep.h"
@@ -30,7 +31,10 @@
 using namespace LAMMPS_NS;
 using icedem::Vec3;
 
-PairIceContact::PairIceContact(LAMMPS *lmp) : PairIceContact(lmp, "ice/contact") {}
+PairIceContact::PairIceContact(LAMMPS *lmp) : PairIceContact(lmp, "ice/contact")
+{
+  IceCite::add(lmp, IceCite::BLOCK_CONTACT);
+}
 
 PairIceContact::PairIceContact(LAMMPS *lmp, const char *style) : Pair(lmp), style_name(style)
 {

@@ -5,6 +5,7 @@
 #include "pair_ice_floe.h"
 
 #include "contact_history.h"
+#include "ice_cite.h"
 #include "ice_param.h"
 #include "core/contact.h"
 #include "core/floe.h"
@@ -27,6 +28,7 @@ using icedem::Vec3;
 
 PairIceFloe::PairIceFloe(LAMMPS *lmp) : PairIceContact(lmp, "ice/floe")
 {
+  IceCite::add(lmp, IceCite::FLOE_CONTACT);
   strength_label = "fracture toughness K_Ic";
   strength_symbol = "K_Ic";
   delete history;
