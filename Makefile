@@ -14,7 +14,7 @@ VENV_STAMP := $(VENV)/.icedem-requirements
 PLUGIN := $(BUILD)/icedemplugin.so
 ICE_PY := $(CURDIR)/scripts/python-ice
 
-.PHONY: all venv system-deps build test test-core test-py demo bench clean
+.PHONY: all venv system-deps build test test-core test-py demo bench accuracy clean
 
 all: build
 
@@ -66,6 +66,12 @@ demo: build
 
 bench: build
 	$(ICE_PY) -m icedem.bench $(BENCH_ARGS)
+
+# error against run time of the closed-form cases -> docs/accuracy.md (ACCURACY_ARGS=--size smoke
+# for the few-minute version, written to build/accuracy-smoke)
+ACCURACY_ARGS ?=
+accuracy: build
+	$(ICE_PY) -m icedem.accuracy $(ACCURACY_ARGS)
 
 clean:
 	rm -rf $(BUILD)
