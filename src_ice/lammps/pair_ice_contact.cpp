@@ -60,6 +60,7 @@ PairIceContact::~PairIceContact()
     delete[] maxrad;
     delete[] minmass;
   }
+  memory->destroy(overlap_bound);
 }
 
 void PairIceContact::allocate()
@@ -722,7 +723,25 @@ void *PairIceContact::extract(const char *name, int &dim)
   if (strcmp(name, "mu") == 0) return (void *) mu;
   if (strcmp(name, "zeta") == 0) return (void *) zeta;
   if (strcmp(name, "strength") == 0) return (void *) strength;
+  if (strcmp(name, "overlap_bound") == 0 && allocated) {
+    fill_overlap_bound();
+    return (void *) overlap_bound;
+  }
+  if (strcmp(name, "overlap_exempt") == 0) {
+    dim = 0;
+    return overlap_exempt_column >= 0 ? (void *) &overlap_exempt_column : nullptr;
+  }
   return nullptr;
+}
+
+// every type pair: the geometric bound (collective where a style's bound needs reductions)
+void PairIceContact::fill_overlap_bound()
+{
+  const int n = atom->ntypes + 1;
+  memory->destroy(overlap_bound);
+  memory->create(overlap_bound, n, n, "pair:overlap_bound");
+  for (int i = 0; i < n; i++)
+    for (int j = 0; j < n; j++) overlap_bound[i][j] = GEOMETRIC_OVERLAP_BOUND;
 }
 
 double PairIceContact::memory_usage()

@@ -93,6 +93,14 @@ class PairIceContact : public Pair {
   // upper bound of k_n / E for a type pair, from the per-type extremes gathered in setup()
   virtual double stiffness_bound(int, int);
   double *minmass = nullptr;
+  double **overlap_bound = nullptr;    // extract("overlap_bound"), filled when asked
+  // the guard's contract (docs/fix_ice_guard.md): the largest overlap, as a fraction of the smaller
+  // radius, the law promises per type pair (0 = none); ice/contact's plastic cap lets blocks slide
+  // through each other at constant force, so it promises only this loose geometric bound
+  static constexpr double GEOMETRIC_OVERLAP_BOUND = 0.5;
+  virtual void fill_overlap_bound();
+  int overlap_exempt_column = -1;    // extract("overlap_exempt"): svector column of single() whose
+                                     // nonzero value exempts a contact from the bound (-1: none)
   int parse_common_keyword(int narg, char **arg, int iarg);
   void parse_coeff_values(int narg, char **arg, const char *strength_name, double values[5]);
   static bool bonded(int i, int j, const int *num_bond, int *const *bond_type,

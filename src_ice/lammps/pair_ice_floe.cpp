@@ -30,6 +30,7 @@ PairIceFloe::PairIceFloe(LAMMPS *lmp) : PairIceContact(lmp)
   strength_symbol = "K_Ic";
   delete history;
   history = new ContactHistory(lmp, style_name, "ICE_FLOE_HISTORY", F_NHIST);
+  overlap_exempt_column = 4;    // single()'s failed flag: failed contacts overlap by design
 }
 
 PairIceFloe::~PairIceFloe()
@@ -134,6 +135,33 @@ double PairIceFloe::stiffness_bound(int i, int j)
 {
   if (!maxthick) return 0.0;
   return std::min(maxthick[i], maxthick[j]);
+}
+
+// An intact contact carries less than K_Ic h^(3/2) with k_n = E h, h = min(h_i, h_j), so it
+// overlaps by less than K_Ic sqrt(h) / E; the bound is twice that over the smallest radius of the
+// two types (at most the geometric bound). With healing, a healed contact keeps the overlap it
+// failed at as its offset, so no bound is promised (0). Collective: reduces the radii.
+void PairIceFloe::fill_overlap_bound()
+{
+  PairIceContact::fill_overlap_bound();
+  const int n = atom->ntypes;
+  auto *loc = new double[n + 1];
+  auto *rmin = new double[n + 1];
+  for (int t = 0; t <= n; t++) loc[t] = -DBL_MAX;
+  for (int i = 0; i < atom->nlocal; i++) loc[atom->type[i]] = std::max(loc[atom->type[i]], -atom->radius[i]);
+  MPI_Allreduce(loc, rmin, n + 1, MPI_DOUBLE, MPI_MAX, world);
+  for (int i = 1; i <= n; i++)
+    for (int j = 1; j <= n; j++) {
+      double &b = overlap_bound[i][j];
+      const int lo = std::min(i, j), hi = std::max(i, j);    // coefficients are kept for i <= j
+      const double r = std::min(-rmin[i], -rmin[j]);
+      const double h = maxthick ? std::min(maxthick[i], maxthick[j]) : 0.0;
+      if (heal_tau > 0.0) b = 0.0;
+      else if (strength[lo][hi] > 0.0 && E[lo][hi] > 0.0 && r > 0.0 && h > 0.0)
+        b = std::min(b, 2.0 * strength[lo][hi] * std::sqrt(h) / (E[lo][hi] * r));
+    }
+  delete[] loc;
+  delete[] rmin;
 }
 
 int PairIceFloe::pack_forward_comm(int n, int *list, double *buf, int pbc_flag, int *pbc)

@@ -56,6 +56,7 @@ class PairIceFloe : public PairIceContact {
   template <int FRICTION, int RIDGE, int HEAL, int BONDS> void eval_floe();
 
   double stiffness_bound(int, int) override;
+  void fill_overlap_bound() override;
 };
 
 }    // namespace LAMMPS_NS
