@@ -10,6 +10,7 @@
 
 #include "fix_ice_buoyancy.h"
 #include "fix_ice_drag.h"
+#include "fix_ice_guard.h"
 #include "bond_ice_beam.h"
 #include "compute_ice_beam_local.h"
 #include "compute_ice_timestep.h"
@@ -78,6 +79,7 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   reg.with_args<ComputeIceTimestep>("compute", "ice/timestep", "critical time step of the ice/beam lattice");
   reg.with_args<ComputeIceBeamLocal>("compute", "ice/beam/local", "per-bond stress ratio and loads of ice/beam bonds");
   reg.with_args<FixIceBeamBreaks>("fix", "ice/beam/breaks", "count and record of broken ice/beam bonds");
+  reg.with_args<FixIceGuard>("fix", "ice/guard", "run guard: stops on NaN, runaway kinetic energy and overlaps beyond the pair law's bound");
   reg.with_lmp<PairIceContact>("pair", "ice/contact", "ice-block contact: elastic-plastic normal force, Coulomb friction with history");
   reg.with_lmp<PairIceFloe>("pair", "ice/floe", "floe-scale ridging contact: compressive failure at K_Ic h^1.5, then a hydrostatic slip surface");
 }
