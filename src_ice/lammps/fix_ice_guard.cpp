@@ -177,11 +177,9 @@ void FixIceGuard::init()
     int integ = 0;
     for (auto *fix : modify->get_fix_list()) {
       if (!fix->time_integrate) continue;
-      if (strcmp(fix->style, "move") == 0) {
-        if (driven_mode == DRIVEN_AUTO) drivenbit |= fix->groupbit;
-      } else {
-        integ |= fix->groupbit;
-      }
+      if (strcmp(fix->style, "move") == 0 && driven_mode == DRIVEN_AUTO) drivenbit |= fix->groupbit;
+      else if (strcmp(fix->style, "move") == 0 && driven_mode == DRIVEN_GROUP) continue;
+      else integ |= fix->groupbit;
     }
     integbit = integ & ~drivenbit;
     // the stored energy at setup
@@ -224,6 +222,7 @@ void FixIceGuard::setup(int /*vflag*/)
   accumulating = 0;
   ke_window.clear();
   last_unexplained = 0.0;
+  max_overlap = 0.0;
   check_finite("at the setup of the run", 0);
   if (!watched.empty()) check_overlaps();
   if (ke_check) {
@@ -422,12 +421,12 @@ void FixIceGuard::check_overlaps()
           continue;
         }
         if (is_bonded(i, j)) continue;
+        worst_frac = std::max(worst_frac, frac);
         if (s.exempt_column >= 0) {
           double fforce;
           s.pair->single(i, j, type[i], type[j], rsq, 1.0, 1.0, fforce);
           if (s.pair->svector[s.exempt_column] != 0.0) continue;
         }
-        worst_frac = std::max(worst_frac, frac);
         const double lo = std::min(tag[i], tag[j]), hi = std::max(tag[i], tag[j]);
         if (lo < mine[0] || (lo == mine[0] && hi < mine[1])) {
           mine[0] = lo;
@@ -440,7 +439,9 @@ void FixIceGuard::check_overlaps()
       }
     }
   }
-  MPI_Allreduce(&worst_frac, &last_overlap, 1, MPI_DOUBLE, MPI_MAX, world);
+  double worst_all = 0.0;
+  MPI_Allreduce(&worst_frac, &worst_all, 1, MPI_DOUBLE, MPI_MAX, world);
+  max_overlap = std::max(max_overlap, worst_all);
   double lo_all;
   MPI_Allreduce(&mine[0], &lo_all, 1, MPI_DOUBLE, MPI_MIN, world);
   if (lo_all == DBL_MAX) return;
@@ -466,7 +467,7 @@ void FixIceGuard::check_overlaps()
 double FixIceGuard::kinetic_energy(double &ke_max, int &tag_max)
 {
   const int nlocal = atom->nlocal;
-  const int *mask = atom->mask, *type = atom->type;
+  const int *type = atom->type;
   double **v = atom->v;
   double **omega = atom->omega_flag ? atom->omega : nullptr;
   const double *rmass = atom->rmass_flag ? atom->rmass : nullptr;
@@ -477,7 +478,6 @@ double FixIceGuard::kinetic_energy(double &ke_max, int &tag_max)
     int tag;
   } loc{-1.0, 0}, glob;
   for (int i = 0; i < nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
     const double m = rmass ? rmass[i] : atom->mass[type[i]];
     double e = 0.5 * m * (v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
     if (omega && radius)
@@ -517,13 +517,11 @@ void FixIceGuard::plan_energy(bigint step)
 double FixIceGuard::power_internal()
 {
   const int n = sum_ghosts ? atom->nlocal + atom->nghost : atom->nlocal;
-  const int *mask = atom->mask;
   double **v = atom->v, **f = atom->f;
   double **omega = atom->omega_flag ? atom->omega : nullptr;
   double **torque = atom->torque_flag ? atom->torque : nullptr;
   double p = 0.0;
   for (int i = 0; i < n; i++) {
-    if (!(mask[i] & groupbit)) continue;
     p += f[i][0] * v[i][0] + f[i][1] * v[i][1] + f[i][2] * v[i][2];
     if (omega && torque) p += torque[i][0] * omega[i][0] + torque[i][1] * omega[i][1] + torque[i][2] * omega[i][2];
   }
@@ -542,10 +540,9 @@ double FixIceGuard::power_total()
   const double *rmass = atom->rmass_flag ? atom->rmass : nullptr;
   const double *radius = atom->radius_flag ? atom->radius : nullptr;
   const double hdt = 0.5 * update->dt * force->ftm2v;
-  const int bits = groupbit;
   double p = 0.0;
   for (int i = 0; i < nlocal; i++) {
-    if (!(mask[i] & bits) || !(mask[i] & integbit)) continue;
+    if (!(mask[i] & integbit)) continue;
     const double m = rmass ? rmass[i] : atom->mass[type[i]];
     p += f[i][0] * v[i][0] + f[i][1] * v[i][1] + f[i][2] * v[i][2] -
         hdt * (f[i][0] * f[i][0] + f[i][1] * f[i][1] + f[i][2] * f[i][2]) / m;
@@ -649,7 +646,7 @@ void FixIceGuard::stop_runaway(const icedem::EnergySample &now, double unexplain
 
 double FixIceGuard::compute_vector(int n)
 {
-  if (n == 0) return last_overlap;
+  if (n == 0) return max_overlap;
   if (n == 1) return last_ke;
   return last_unexplained;
 }

@@ -10,7 +10,8 @@
    beyond the bound the pair style's law promises, on an atom about to
    leave through a fixed boundary, and on runaway kinetic energy (the
    criterion of core/guard.h). It never changes a force or a velocity.
-   Global vector (3): largest overlap fraction at the last overlap check,
+   Global vector (3): largest overlap fraction found by the overlap checks
+   of this run,
    kinetic energy at the last sample, unexplained energy at the last
    energy check. See docs/fix_ice_guard.md.
 ------------------------------------------------------------------------- */
@@ -86,7 +87,7 @@ class FixIceGuard : public Fix {
   double p_int_local = 0.0;  // this step's power of pair and bond forces (pre_reverse)
   int accumulating = 0;
 
-  double last_overlap = 0.0, last_ke = 0.0, last_unexplained = 0.0;
+  double max_overlap = 0.0, last_ke = 0.0, last_unexplained = 0.0;
 
   void check_finite(const char *when, int positions_only);
   void check_lost();

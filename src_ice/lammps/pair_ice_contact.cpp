@@ -734,14 +734,20 @@ void *PairIceContact::extract(const char *name, int &dim)
   return nullptr;
 }
 
-// every type pair: the geometric bound (collective where a style's bound needs reductions)
+// With the plastic cap (sigma_p > 0) the normal force stays at sigma_p times the contact area
+// however deep the overlap, so blocks can be pushed right through each other: no bound (0).
+// Without it the elastic force grows without limit, and the loose geometric bound is promised:
+// the smaller block's centre does not enter the other. Per type pair, from the mixed coefficients.
 void PairIceContact::fill_overlap_bound()
 {
   const int n = atom->ntypes + 1;
   memory->destroy(overlap_bound);
   memory->create(overlap_bound, n, n, "pair:overlap_bound");
   for (int i = 0; i < n; i++)
-    for (int j = 0; j < n; j++) overlap_bound[i][j] = GEOMETRIC_OVERLAP_BOUND;
+    for (int j = 0; j < n; j++) {
+      const int lo = std::min(i, j), hi = std::max(i, j);    // coefficients are kept for i <= j
+      overlap_bound[i][j] = (lo > 0 && strength[lo][hi] > 0.0) ? 0.0 : GEOMETRIC_OVERLAP_BOUND;
+    }
 }
 
 double PairIceContact::memory_usage()

@@ -95,9 +95,10 @@ class PairIceContact : public Pair {
   double *minmass = nullptr;
   double **overlap_bound = nullptr;    // extract("overlap_bound"), filled when asked
   // the guard's contract (docs/fix_ice_guard.md): the largest overlap, as a fraction of the smaller
-  // radius, the law promises per type pair (0 = none); ice/contact's plastic cap lets blocks slide
-  // through each other at constant force, so it promises only this loose geometric bound
-  static constexpr double GEOMETRIC_OVERLAP_BOUND = 0.5;
+  // radius, the law promises per type pair (0 = none). ice/contact's plastic cap lets blocks slide
+  // through each other at constant force, so with it no bound is promised; without it, only this
+  // loose geometric one: the smaller block's centre does not enter the other
+  static constexpr double GEOMETRIC_OVERLAP_BOUND = 1.0;
   virtual void fill_overlap_bound();
   int overlap_exempt_column = -1;    // extract("overlap_exempt"): svector column of single() whose
                                      // nonzero value exempts a contact from the bound (-1: none)

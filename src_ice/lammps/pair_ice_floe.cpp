@@ -139,7 +139,7 @@ double PairIceFloe::stiffness_bound(int i, int j)
 
 // An intact contact carries less than K_Ic h^(3/2) with k_n = E h, h = min(h_i, h_j), so it
 // overlaps by less than K_Ic sqrt(h) / E; the bound is twice that over the smallest radius of the
-// two types (at most the geometric bound). With healing, a healed contact keeps the overlap it
+// two types (at most the geometric bound; the bound alone where K_Ic = 0). With healing, a healed contact keeps the overlap it
 // failed at as its offset, so no bound is promised (0). Collective: reduces the radii.
 void PairIceFloe::fill_overlap_bound()
 {
@@ -153,6 +153,7 @@ void PairIceFloe::fill_overlap_bound()
   for (int i = 1; i <= n; i++)
     for (int j = 1; j <= n; j++) {
       double &b = overlap_bound[i][j];
+      b = GEOMETRIC_OVERLAP_BOUND;
       const int lo = std::min(i, j), hi = std::max(i, j);    // coefficients are kept for i <= j
       const double r = std::min(-rmin[i], -rmin[j]);
       const double h = maxthick ? std::min(maxthick[i], maxthick[j]) : 0.0;
