@@ -57,6 +57,7 @@ class PairIceFloe : public PairIceContact {
 
   double stiffness_bound(int, int) override;
   void fill_overlap_bound() override;
+  void check_ridging_integrator();
 };
 
 }    // namespace LAMMPS_NS
