@@ -70,6 +70,7 @@ PairIceContact::~PairIceContact()
     delete[] maxrad;
     delete[] minmass;
   }
+  memory->destroy(overlap_bound);
 }
 
 void PairIceContact::allocate()
@@ -767,7 +768,31 @@ void *PairIceContact::extract(const char *name, int &dim)
   if (strcmp(name, "mu") == 0) return (void *) mu;
   if (strcmp(name, "zeta") == 0) return (void *) zeta;
   if (strcmp(name, "strength") == 0) return (void *) strength;
+  if (strcmp(name, "overlap_bound") == 0 && allocated) {
+    fill_overlap_bound();
+    return (void *) overlap_bound;
+  }
+  if (strcmp(name, "overlap_exempt") == 0) {
+    dim = 0;
+    return overlap_exempt_column >= 0 ? (void *) &overlap_exempt_column : nullptr;
+  }
   return nullptr;
+}
+
+// With the plastic cap (sigma_p > 0) the normal force stays at sigma_p times the contact area
+// however deep the overlap, so blocks can be pushed right through each other: no bound (0).
+// Without it the elastic force grows without limit, and the loose geometric bound is promised:
+// the smaller block's centre does not enter the other. Per type pair, from the mixed coefficients.
+void PairIceContact::fill_overlap_bound()
+{
+  const int n = atom->ntypes + 1;
+  memory->destroy(overlap_bound);
+  memory->create(overlap_bound, n, n, "pair:overlap_bound");
+  for (int i = 0; i < n; i++)
+    for (int j = 0; j < n; j++) {
+      const int lo = std::min(i, j), hi = std::max(i, j);    // coefficients are kept for i <= j
+      overlap_bound[i][j] = (lo > 0 && strength[lo][hi] > 0.0) ? 0.0 : GEOMETRIC_OVERLAP_BOUND;
+    }
 }
 
 double PairIceContact::memory_usage()

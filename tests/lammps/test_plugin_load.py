@@ -14,6 +14,7 @@ CONTRACT_STYLES = [
     ("fix", "ice/buoyancy"),
     ("fix", "ice/drag"),
     ("fix", "ice/beam/breaks"),
+    ("fix", "ice/guard"),
     ("compute", "ice/beam/local"),
     ("compute", "ice/timestep"),
 ]
