@@ -1,6 +1,7 @@
 // Every core header compiles together in one translation unit (no clashing names), and the
 // shared constant is pi.
 #include "core/beam.h"
+#include "core/block_contact.h"
 #include "core/buoyancy.h"
 #include "core/constants.h"
 #include "core/contact.h"

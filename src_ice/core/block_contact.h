@@ -1,0 +1,103 @@
+// IceDEM core: the whole ice-block contact law of pair_style ice/contact, composed from the
+// laws of core/contact.h, engine-free. compute() and single() of the pair style both call it.
+// Everything is seen from particle a (the lower atom ID): n points from b to a, forces act on a.
+#ifndef ICEDEM_CORE_BLOCK_CONTACT_H
+#define ICEDEM_CORE_BLOCK_CONTACT_H
+
+#include "core/contact.h"
+
+#include <limits>
+
+namespace icedem {
+
+// per type pair: E, k_t/k_n and its square root, Coulomb mu, plastic limit sigma_p (0: none),
+// damping ratio, and the rolling-resistance coefficient
+struct BlockCoeff {
+  double E = 0.0, ktr = 0.0, sqrt_ktr = 0.0, mu = 0.0, sigma_p = 0.0, zeta = 0.0, mu_roll = 0.0;
+};
+
+// one touching pair: unit normal n (b to a), |d|^2 and 1/|d|, radii, overlap, the depth of a 2D
+// contact (0 in 3D), relative velocity v_a - v_b, angular velocities, reduced mass
+struct BlockPair {
+  Vec3 n;
+  double rsq = 0.0, rinv = 0.0, ra = 0.0, rb = 0.0, delta = 0.0, depth_2d = 0.0;
+  Vec3 dv, wa, wb;
+  double meff = 0.0;
+};
+
+// the contact's history: tangential spring xi and plastic offset delta_p
+struct BlockHistory {
+  Vec3 xi;
+  double delta_p = 0.0;
+};
+
+struct BlockForces {
+  Vec3 f, torque_a, torque_b;    // force on a (-f on b), torques on a and on b
+  double fn = 0.0;               // normal force, > 0 repulsive
+  double energy = 0.0;           // elastic energy: normal 0.5 f_e^2/k_n plus tangential spring
+  bool on_cap = false, sliding = false;
+};
+
+// f_cap = sigma_p A: the plastic limit's force, A the lens disc (3D) or chord x depth (2D)
+inline double block_force_cap(const BlockCoeff &c, const BlockPair &p)
+{
+  if (!(c.sigma_p > 0.0)) return std::numeric_limits<double>::infinity();
+  const double a_sq = contact_radius_sq_inv(p.ra, p.rb, p.rsq, p.rinv);
+  const double area = p.depth_2d > 0.0 ? contact_area_2d(a_sq, p.depth_2d) : contact_area_3d(a_sq);
+  return c.sigma_p * area;
+}
+
+// The block contact: linear spring-dashpot normal force k_n = E R* capped by sigma_p A with a
+// plastic offset (Hopkins), Coulomb friction on a Cundall-Strack spring (k_t from Mindlin), and
+// constant rolling torque (Zhou et al. 1999). With advance, the history moves on by one step dt
+// (the spring turns with the contact and grows by dt v_t, the offset follows the cap); without,
+// it is only read (the setup of a run, single()). Features off at compile time cost nothing.
+template <bool FRICTION, bool PLASTIC, bool ROLLING>
+inline BlockForces block_contact(const BlockCoeff &c, const BlockPair &p, BlockHistory &h, double dt,
+                                 bool advance)
+{
+  BlockForces out;
+  const double vn = dot(p.dv, p.n);
+  const double kn = block_normal_stiffness(c.E, p.ra, p.rb);
+  const double gn = dashpot(c.zeta, kn, p.meff);
+  const double fdamp = -gn * vn;
+  double energy_n;
+  if (PLASTIC) {
+    const double fcap = block_force_cap(c, p);
+    double delta_p = h.delta_p;
+    const double fe = plastic_normal(kn, p.delta, fcap, delta_p, out.on_cap);
+    out.fn = capped_normal(fe, fdamp, fcap);
+    energy_n = 0.5 * fe * fe / kn;
+    if (advance) h.delta_p = delta_p;
+  } else {
+    out.fn = kn * p.delta + fdamp;
+    energy_n = 0.5 * kn * p.delta * p.delta;
+  }
+  out.f = out.fn * p.n;
+  double energy_t = 0.0;
+  if (FRICTION) {
+    const Vec3 vt = tangential_velocity(p.dv, p.wa, p.wb, p.ra, p.rb, p.n);
+    Vec3 xi = h.xi;
+    if (advance) xi = rotate_spring(xi, p.n) + dt * vt;
+    const double kt = c.ktr * kn;
+    const double gt = gn * c.sqrt_ktr;    // = dashpot(zeta, kt, meff)
+    const Vec3 ft = coulomb_friction(xi, vt, kt, gt, c.mu, out.fn, out.sliding);
+    out.f = out.f + ft;
+    const Vec3 nxft = cross(p.n, ft);
+    out.torque_a = -p.ra * nxft;
+    out.torque_b = -p.rb * nxft;
+    energy_t = 0.5 * kt * dot(xi, xi);
+    if (advance) h.xi = xi;
+  }
+  if (ROLLING) {
+    const Vec3 mr = rolling_torque(p.wa - p.wb, c.mu_roll, effective_radius(p.ra, p.rb), out.fn);
+    out.torque_a = out.torque_a + mr;
+    out.torque_b = out.torque_b - mr;
+  }
+  out.energy = energy_n + energy_t;
+  return out;
+}
+
+}    // namespace icedem
+
+#endif
