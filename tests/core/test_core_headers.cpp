@@ -5,6 +5,7 @@
 #include "core/buoyancy.h"
 #include "core/constants.h"
 #include "core/contact.h"
+#include "core/floe_contact.h"
 #include "core/drag.h"
 #include "core/floe.h"
 #include "core/timestep.h"

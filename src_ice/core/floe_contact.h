@@ -1,0 +1,144 @@
+// IceDEM core: the whole floe contact law of pair_style ice/floe (intact -> failed -> slip
+// surface -> healed), composed from the laws of core/floe.h and core/contact.h, engine-free.
+// Plan view: floes are discs in the xy plane; seen from floe a (the lower atom ID), n from b to a.
+#ifndef ICEDEM_CORE_FLOE_CONTACT_H
+#define ICEDEM_CORE_FLOE_CONTACT_H
+
+#include "core/floe.h"
+
+#include <cfloat>
+
+namespace icedem {
+
+// per type pair: E, k_t/k_n, Coulomb mu, compressive failure coefficient K_Ic (0: never fails),
+// damping ratio; and the hydrostatics of the slip surface and the healing time (0: none)
+struct FloeCoeff {
+  double E = 0.0, ktr = 0.0, mu = 0.0, K_Ic = 0.0, zeta = 0.0;
+  double rho_w = 0.0, rho_i = 0.0, g = 0.0, heal_tau = 0.0;
+};
+
+// one touching pair: unit normal (b to a), centre distance, radii, overlap, thicknesses,
+// relative velocity v_a - v_b, spins about z, reduced mass
+struct FloePair {
+  Vec3 n;
+  double r = 0.0, ra = 0.0, rb = 0.0, delta = 0.0, ha = 0.0, hb = 0.0;
+  Vec3 dv;
+  double wa = 0.0, wb = 0.0, meff = 0.0;
+};
+
+// the contact's history: tangential spring, plastic offset, failed flag, overlap area of the
+// last step (ridging), time since failure (healing)
+struct FloeHistory {
+  Vec3 xi;
+  double delta_p = 0.0;
+  bool failed = false;
+  double area = 0.0, tfail = 0.0;
+};
+
+struct FloeForces {
+  Vec3 f;                       // force on a (-f on b)
+  double tz_a = 0.0, tz_b = 0.0;    // torques about z on a and on b
+  double fn = 0.0, energy = 0.0;
+  double area_growth = 0.0;     // growth of a failed contact's overlap area this step (ridging)
+  bool failed = false, sliding = false;    // the state after this evaluation
+};
+
+// The floe contact (Damsgaard, Sergienko & Adcroft 2021): elastic, k_n = E h_min, with Coulomb
+// friction, until ||f_n + f_t|| >= K_Ic h_min^(3/2); from then on a slip surface whose normal
+// force is capped at sigma_n A_overlap (sigma_n the hydrostatic stress of the thinner floe),
+// healing back towards the intact strength over heal_tau. With advance the history moves on by
+// dt; without it is only read (the setup of a run, single()).
+template <bool FRICTION, bool RIDGE, bool HEAL>
+inline FloeForces floe_contact(const FloeCoeff &c, const FloePair &p, FloeHistory &h, double dt,
+                               bool advance)
+{
+  FloeForces out;
+  const double vn = dot(p.dv, p.n);
+  const double kn = floe_normal_stiffness(c.E, p.ha, p.hb);
+  const double fdamp = -dashpot(c.zeta, kn, p.meff) * vn;
+  bool failed = h.failed;
+  double delta_p = h.delta_p, area_prev = h.area, tfail = h.tfail;
+  const double ffail = c.K_Ic > 0.0 ? floe_failure_force(c.K_Ic, p.ha, p.hb) : DBL_MAX;
+
+  Vec3 xi, vt;
+  double kt = 0.0, gt = 0.0;
+  if (FRICTION) {
+    vt = tangential_velocity(p.dv, Vec3{0.0, 0.0, p.wa}, Vec3{0.0, 0.0, p.wb}, p.ra, p.rb, p.n);
+    xi = h.xi;
+    if (advance) xi = rotate_spring(xi, p.n) + dt * vt;
+    kt = c.ktr * kn;
+    gt = dashpot(c.zeta, kt, p.meff);
+  }
+
+  double fn = 0.0, fe = 0.0, area = 0.0;
+  Vec3 ft;
+  if (!failed) {
+    fe = std::max(0.0, kn * (p.delta - delta_p));
+    fn = fe + fdamp;
+    if (FRICTION) {
+      Vec3 xi_trial = xi;
+      bool sliding = false;
+      const Vec3 ft_trial = coulomb_friction(xi_trial, vt, kt, gt, c.mu, fn, sliding);
+      const Vec3 ftot = fn * p.n + ft_trial;
+      if (dot(ftot, ftot) >= ffail * ffail) {
+        failed = true;
+      } else {
+        xi = xi_trial;
+        ft = ft_trial;
+        out.sliding = sliding;
+      }
+    } else if (std::fabs(fn) >= ffail) {
+      failed = true;
+    }
+    if (failed) {    // compressive failure: from this step on the contact is a slip surface
+      area = disc_overlap_area(p.ra, p.rb, p.r);
+      area_prev = area;
+      tfail = 0.0;
+    }
+  }
+  if (failed) {
+    if (!RIDGE || area == 0.0) area = disc_overlap_area(p.ra, p.rb, p.r);
+    const double fslip = floe_slip_stress(c.rho_w, c.rho_i, c.g, p.ha, p.hb) * area;
+    double fcap = fslip;
+    double phi = 0.0;
+    if (HEAL) {
+      phi = heal_fraction(tfail, c.heal_tau);
+      fcap = floe_post_failure_cap(phi, fslip, ffail);
+    }
+    bool on_cap;
+    fe = plastic_normal(kn, p.delta, fcap, delta_p, on_cap);
+    fn = capped_normal(fe, fdamp, fcap);
+    if (FRICTION) ft = coulomb_friction(xi, vt, kt, gt, c.mu, fn, out.sliding);
+    if (RIDGE) {
+      const double grow = area - area_prev;
+      if (advance && grow > 0.0) out.area_growth = grow;
+      area_prev = area;
+    }
+    if (HEAL && advance) {
+      tfail += dt;
+      if (phi >= 1.0) failed = false;    // healed: intact again, elastic from the current offset
+    }
+  }
+
+  out.fn = fn;
+  out.f = fn * p.n + ft;
+  if (FRICTION) {
+    const double nxft = p.n.x * ft.y - p.n.y * ft.x;
+    out.tz_a = -p.ra * nxft;
+    out.tz_b = -p.rb * nxft;
+  }
+  out.energy = 0.5 * fe * fe / kn + (FRICTION ? 0.5 * kt * dot(xi, xi) : 0.0);
+  out.failed = failed;
+  if (advance) {
+    if (FRICTION) h.xi = xi;
+    h.delta_p = delta_p;
+    h.failed = failed;
+    h.area = area_prev;
+    h.tfail = tfail;
+  }
+  return out;
+}
+
+}    // namespace icedem
+
+#endif
