@@ -112,6 +112,13 @@ inline double floating_draft(int dimension, double r, double density_ratio)
   return 0.5 * (lo + hi);
 }
 
+// Largest water-plane area over a sphere's or disc's heave range, at its centre: pi r^2 (3D), the chord 2r
+// per unit depth (2D); the heave stiffness is rho_w g times it (hydrostatics, d(rho_w g V_sub)/dh = rho_w g A_w).
+inline double waterplane_area_max(int dimension, double r)
+{
+  return dimension == 3 ? kPi * r * r : 2.0 * r;
+}
+
 // ---- column particles: a vertical prism (3D) or rectangle of unit depth (2D) of height H centred on
 // the particle, standing for a piece of plate; its footprint follows from its mass. ----
 

@@ -1,8 +1,9 @@
-// IceDEM core: the stability limit of the explicit time step, shared by bonds and contacts
-// (no LAMMPS types).
+// IceDEM core: the stability limits of the explicit time step, shared by bonds, contacts and
+// the buoyancy heave (no LAMMPS types).
 #ifndef ICEDEM_CORE_TIMESTEP_H
 #define ICEDEM_CORE_TIMESTEP_H
 
+#include <algorithm>
 #include <cmath>
 
 namespace icedem {
@@ -14,6 +15,17 @@ namespace icedem {
 inline double critical_step(double omega2, double gamma)
 {
   return 2.0 / (std::sqrt(omega2 + 0.25 * gamma * gamma) + 0.5 * gamma);
+}
+
+// Critical step of a contact mode, dt <= min(critical_step, 1/gamma): velocity Verlet with the dashpot on
+// half-step velocities has the amplification matrix [[1-W^2, 1-G], [-W^2, 1-G]] (W = omega dt,
+// G = gamma dt), spectral radius <= 1 iff dt <= critical_step, and determinant 1 - G >= 0 iff
+// dt <= 1/gamma, beyond which a contact's first step (no spring force yet) reverses the approach
+// velocity on the dashpot alone (derivation in docs/pair_ice_contact.md). Decreasing in both arguments.
+inline double contact_critical_step(double omega2, double gamma)
+{
+  const double dt = critical_step(omega2, gamma);
+  return gamma > 0.0 ? std::min(dt, 1.0 / gamma) : dt;
 }
 
 }    // namespace icedem

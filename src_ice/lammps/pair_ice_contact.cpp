@@ -260,6 +260,7 @@ void PairIceContact::check_common(int need_dimension)
   delete[] mloc;
 
   neighbor->add_request(this, NeighConst::REQ_SIZE);
+  dt_checked = 0.0;
 }
 
 void PairIceContact::init_style()
@@ -323,11 +324,13 @@ double PairIceContact::stiffness_bound(int i, int j)
   return icedem::effective_radius(maxrad[i], maxrad[j]);
 }
 
-// dt must stay below 2/omega of the stiffest normal and tangential modes: omega_n^2 = k_n/m*,
-// omega_t^2 = k_t (1/m_i + r_i^2/I_i + 1/m_j + r_j^2/I_j) <= 3.5 k_t (1/m_i + 1/m_j) (I >= 0.4 m r^2)
+// The critical step over all type pairs, from the largest k_n (stiffness_bound) and the lightest atoms, is
+// the smaller of two modes' contact_critical_step (core/timestep.h): normal, omega^2 = k_n/m*, damping rate
+// gamma_n/m*; tangential with the rotation of solid spheres, omega^2 = k_t (1/m_i + r_i^2/I_i + 1/m_j +
+// r_j^2/I_j) <= 3.5 k_t/m* (I >= 0.4 m r^2), rate <= 3.5 gamma_t/m*. Both omega and the rates grow as
+// the masses shrink and k_n grows, so the bounds give a safe step. Collective: every rank decides alike.
 void PairIceContact::check_time_step()
 {
-  if (!dtcheck) return;
   const int n = atom->ntypes;
   double worst = DBL_MAX;
   int wi = 0, wj = 0;
@@ -335,11 +338,13 @@ void PairIceContact::check_time_step()
     for (int j = i; j <= n; j++) {
       const double s = stiffness_bound(i, j);
       if (s <= 0.0 || minmass[i] <= 0.0 || minmass[j] <= 0.0) continue;
+      const double meff = icedem::effective_mass(minmass[i], minmass[j]);
       const double kn = E[i][j] * s;
       const double kt = kn * icedem::tangential_stiffness_ratio(nu[i][j]);
-      const double w2n = kn / icedem::effective_mass(minmass[i], minmass[j]);
-      const double w2t = 3.5 * kt * (1.0 / minmass[i] + 1.0 / minmass[j]);
-      const double dtc = icedem::critical_step(std::max(w2n, w2t), 0.0);
+      const double dt_n = icedem::contact_critical_step(kn / meff, icedem::dashpot(zeta[i][j], kn, meff) / meff);
+      const double dt_t =
+          icedem::contact_critical_step(3.5 * kt / meff, 3.5 * icedem::dashpot(zeta[i][j], kt, meff) / meff);
+      const double dtc = std::min(dt_n, dt_t);
       if (dtc < worst) {
         worst = dtc;
         wi = i;
@@ -348,15 +353,18 @@ void PairIceContact::check_time_step()
     }
   if (update->dt > worst)
     error->all(FLERR,
-               "Pair style {}: timestep {} exceeds the critical contact step 2/omega = {:.6g} of "
-               "types {} {} (stiffest pair, lightest atoms); reduce the timestep or use pair_style "
-               "keyword 'dtcheck no'",
-               style_name, update->dt, worst, wi, wj);
+               "Pair style {}: timestep {:.10g} exceeds the critical contact step {:.10g} (ratio {:.4f}) of "
+               "types {} {} (stiffest pair, lightest atoms, normal and tangential modes with damping ratio "
+               "{}); reduce the timestep or use pair_style keyword 'dtcheck no'",
+               style_name, update->dt, worst, update->dt / worst, wi, wj, zeta[wi][wj]);
+  dt_checked = update->dt;
 }
 
-void PairIceContact::setup()
+// the check runs at the setup of every run (check_common clears dt_checked) and whenever the time
+// step changes (fix dt/reset, a timestep command between runs): one comparison per step
+void PairIceContact::watch_time_step()
 {
-  check_time_step();
+  if (dtcheck && update->dt != dt_checked) check_time_step();
 }
 
 /* ---------------------------------------------------------------------- */
@@ -386,6 +394,7 @@ void PairIceContact::prepare_velocities()
 void PairIceContact::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
+  watch_time_step();
   prepare_velocities();
   (this->*evalfn)();
   if (!update->setupflag && !history_active) history->save_velocities();

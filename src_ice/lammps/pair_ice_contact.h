@@ -32,7 +32,6 @@ class PairIceContact : public Pair {
   void coeff(int, char **) override;
   void init_style() override;
   double init_one(int, int) override;
-  void setup() override;
   double single(int, int, int, int, double, double, double, double &) override;
 
   void write_restart(FILE *) override;
@@ -90,7 +89,9 @@ class PairIceContact : public Pair {
   void mix(int, int);
   void check_common(int need_dimension);
   void check_time_step();
-  // upper bound of k_n / E for a type pair, from the per-type extremes gathered in setup()
+  void watch_time_step();
+  double dt_checked = 0.0;    // the time step the last check passed (0: check at the next evaluation)
+  // upper bound of k_n / E for a type pair, from the per-type extremes gathered in init_style()
   virtual double stiffness_bound(int, int);
   double *minmass = nullptr;
   int parse_common_keyword(int narg, char **arg, int iarg);

@@ -163,6 +163,7 @@ void PairIceFloe::unpack_forward_comm(int n, int first, double *buf)
 void PairIceFloe::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
+  watch_time_step();
   thickness = atom->dvector[thickness_index];
   if (ridging && !update->setupflag) {
     double *radius = atom->radius;
