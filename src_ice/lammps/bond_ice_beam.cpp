@@ -311,6 +311,7 @@ void BondIceBeam::init_style()
 
   nslot = -1;    // remap the bond list at the first compute
   need_check = true;
+  dt_checked = 0.0;
   refresh_constants = true;
   select_kernel();
 }
@@ -592,16 +593,8 @@ void BondIceBeam::compute(int eflag, int vflag)
                      "Bond style ice/beam: {} bond slots held the state of another bond (a bond list "
                      "reordered, e.g. by delete_bonds remove); those bonds took a new reference state",
                      all_reset);
-    if (dtcheck_flag && update->whichflag == 1) {
-      const double dtc = critical_timestep();
-      if (update->dt > dtc)
-        error->all(FLERR,
-                   "Bond style ice/beam: timestep {:.6g} exceeds the critical time step {:.6g} of the "
-                   "bonded lattice (2/omega_max over axial, shear, bending and torsion modes); reduce "
-                   "the timestep or use 'bond_style ice/beam dtcheck no'",
-                   update->dt, dtc);
-    }
   }
+  if (dtcheck_flag && update->whichflag == 1 && update->dt != dt_checked) check_time_step();
 
   (this->*kernel[evflag ? 1 : 0])(eflag);
 }
@@ -821,6 +814,25 @@ int BondIceBeam::local_state(int n, double *out)
   out[5] = e.V;
   out[6] = e.T;
   return 1;
+}
+
+/* ----------------------------------------------------------------------
+   the time-step check, at the setup of every run (init_style clears
+   dt_checked) and whenever the step changes (fix dt/reset, a timestep
+   command between runs); otherwise it costs one comparison per step.
+   Collective: update->dt is the same on every rank.
+------------------------------------------------------------------------- */
+
+void BondIceBeam::check_time_step()
+{
+  const double dtc = critical_timestep();
+  if (update->dt > dtc)
+    error->all(FLERR,
+               "Bond style ice/beam: timestep {:.10g} exceeds the critical time step {:.10g} (ratio {:.4f}) "
+               "of the bonded lattice (2/omega_max over axial, shear, bending and torsion modes); reduce "
+               "the timestep or use 'bond_style ice/beam dtcheck no'",
+               update->dt, dtc, update->dt / dtc);
+  dt_checked = update->dt;
 }
 
 /* ----------------------------------------------------------------------

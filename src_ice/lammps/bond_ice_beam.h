@@ -81,6 +81,7 @@ class BondIceBeam : public Bond {
   int dim3 = 1, damp_flag = 0, iso_all = 1, last_choice = -1;
   double inertia_factor = 0.4;
   bool need_check = true;
+  double dt_checked = 0.0;    // the time step the last check passed (0: check at the next evaluation)
   bool refresh_constants = true;    // recompute per-bond constants at the first mapping of a run
 
   class FixIceStore *store = nullptr;
@@ -95,6 +96,7 @@ class BondIceBeam : public Bond {
   bigint nreset = 0;    // slots found holding another bond's state (reported once per run)
 
   void allocate();
+  void check_time_step();
   void map_slots();
   void set_reference(int n);
   void write_state(int n, const double *s);
