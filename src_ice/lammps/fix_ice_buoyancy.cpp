@@ -12,6 +12,7 @@
 #include "update.h"
 
 #include "core/buoyancy.h"
+#include "core/timestep.h"
 
 #include <algorithm>
 #include <cmath>
@@ -56,6 +57,10 @@ FixIceBuoyancy::FixIceBuoyancy(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, nar
       iarg += 2;
     } else if (key == "shape") {
       iarg = shape.parse(lmp, STYLE, narg, arg, iarg);
+    } else if (key == "dtcheck") {
+      if (iarg + 2 > narg) error->all(FLERR, "{}: keyword dtcheck needs a value (yes or no)", STYLE);
+      dtcheck = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      iarg += 2;
     } else {
       error->all(FLERR, "{}: unknown keyword '{}'", STYLE, key);
     }
@@ -99,6 +104,7 @@ void FixIceBuoyancy::init()
   shape.init(lmp);
   apply = shape.is_column() ? &FixIceBuoyancy::apply_force<true> : &FixIceBuoyancy::apply_force<false>;
   masses_checked = false;    // masses may have been reset between runs
+  dt_checked = 0.0;          // check the time step at this run's setup
 }
 
 void FixIceBuoyancy::setup(int vflag)
@@ -116,9 +122,43 @@ void FixIceBuoyancy::min_post_force(int vflag)
   post_force(vflag);
 }
 
+// the heave check runs at the setup of every run (init clears dt_checked) and whenever the time step
+// changes (fix dt/reset, a timestep command between runs): one comparison per step otherwise
 void FixIceBuoyancy::post_force(int /*vflag*/)
 {
+  if (dtcheck && update->whichflag == 1 && update->dt != dt_checked) check_heave_step();
   (this->*apply)();
+}
+
+// Heave of each particle of the group: stiffness k = rho_w g A_w with A_w its largest water-plane
+// area (the footprint of a column), mass m, limit critical_step(k/m, 0) = 2/omega (core/timestep.h).
+// fix ice/drag's linearly implicit drag only widens it (docs/fix_ice_buoyancy.md), so it is left out.
+// Collective: the smallest limit over all ranks decides.
+void FixIceBuoyancy::check_heave_step()
+{
+  const double weight = rho_w.value(lmp) * gravity.value(lmp);
+  const bool column = shape.is_column();
+  const double height = column ? shape.height(lmp) : 0.0;
+  const double rho_ice = column ? shape.rho_ice(lmp) : 0.0;
+  const double *radius = atom->radius;
+  const double *rmass = atom->rmass;
+  const int *mask = atom->mask;
+  double mine = 1e300;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit) || rmass[i] <= 0.0 || (!column && radius[i] <= 0.0)) continue;
+    const double area = column ? icedem::column_footprint(rmass[i], rho_ice, height)
+                               : icedem::waterplane_area_max(dimension, radius[i]);
+    mine = std::min(mine, icedem::critical_step(weight * area / rmass[i], 0.0));
+  }
+  double dtc = 1e300;
+  MPI_Allreduce(&mine, &dtc, 1, MPI_DOUBLE, MPI_MIN, world);
+  if (update->dt > dtc)
+    error->all(FLERR,
+               "{} {}: timestep {:.10g} exceeds the critical heave step {:.10g} (ratio {:.4f}): 2/omega with "
+               "omega^2 = rho_w g A_w / m for the stiffest particle (A_w its largest water-plane area); "
+               "reduce the timestep or use the fix keyword 'dtcheck no'",
+               STYLE, id, update->dt, dtc, update->dt / dtc);
+  dt_checked = update->dt;
 }
 
 // the shape is chosen once, at init: spheres/discs (radius) or columns (height H, footprint from the mass)

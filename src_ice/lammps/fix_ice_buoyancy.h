@@ -4,7 +4,7 @@
    vertical column standing for a piece of plate).
 
      fix ID group ice/buoyancy rho_w level [g value] [axis y|z]
-         [shape sphere | shape column H rho_i]
+         [shape sphere | shape column H rho_i] [dtcheck yes|no]
 
    docs/fix_ice_buoyancy.md
 ------------------------------------------------------------------------- */
@@ -39,6 +39,7 @@ class FixIceBuoyancy : public Fix {
   static constexpr int NSUM = 4;    // energy, buoyant force, submerged measure, wet particles
 
   void check_disc_masses(double rho_water);
+  void check_heave_step();
   template <bool COLUMN> void apply_force();
   using ApplyFn = void (FixIceBuoyancy::*)();
   ApplyFn apply = nullptr;
@@ -51,6 +52,8 @@ class FixIceBuoyancy : public Fix {
   double sums_all[NSUM] = {0.0, 0.0, 0.0, 0.0};
   bool reduced = false;
   bool masses_checked = false;
+  int dtcheck = 1;              // stop a run whose step exceeds the heave limit
+  double dt_checked = 0.0;      // the time step the last heave check passed (0: check at the next step)
   double *fraction = nullptr;    // per-atom submerged fraction (output)
 };
 
