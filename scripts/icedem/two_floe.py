@@ -16,25 +16,18 @@ from __future__ import annotations
 
 import argparse
 import math
-import os
-import subprocess
 import sys
 from pathlib import Path
 
 import numpy as np
+from scipy.optimize import brentq
 
-from icedem import env
+from icedem import deck
 
-DECK = env.ROOT / "input_decks" / "two_floe_2d" / "in.two_floe_2d"
+DECK = deck.path("two_floe_2d")
 
-#: Deck variables and their defaults (the deck's own defaults; sources in the deck header).
-DEFAULTS = {
-    "h": 1.0, "nlayers": 4, "Lratio": 10, "gap": 0.1, "nclamp": 0, "vpush": 0.5, "dpush": 2.0,
-    "E": 2.0e9, "nu": 0.3, "sigma_t": 0.5e6, "tau_s": 0.5e6, "sigma_p": 2.0e6, "mu": 0.3,
-    "zeta_b": 0.1, "zeta_c": 0.3, "rho_i": 910.0, "rho_w": 1025.0, "Cd": 0.85, "g": 9.81,
-    "level": 0.0, "dtfactor": 0.5, "nout": 100, "ndump": 0, "nframes": 0, "nthermo": 0,
-    "settle": 0.0,
-}
+#: Deck variables and their defaults: the deck's own (its 'variable NAME index VALUE' lines)
+DEFAULTS = {k: v for k, v in deck.defaults(DECK).items() if k != "prefix"}
 
 
 class DeckError(ValueError):
@@ -97,17 +90,13 @@ def equilibrium_draft(h: float, nlayers: int, rho_i: float, rho_w: float) -> flo
     """Draft of a column of ``nlayers`` touching discs (diameter h/nlayers) floating freely.
 
     Archimedes on disc segments: sum_k A_seg(draft - k d) = nlayers pi r^2 rho_i/rho_w,
-    solved by bisection (independent of the deck's own bisection on theta - sin theta).
+    solved by Brent's method (independent of the deck's own bisection on theta - sin theta).
     """
     d = h / nlayers
     r = 0.5 * d
     target = nlayers * math.pi * r * r * rho_i / rho_w
-    lo, hi = 0.0, h
-    for _ in range(200):
-        mid = 0.5 * (lo + hi)
-        area = sum(segment_area(r, mid - k * d) for k in range(nlayers))
-        lo, hi = (mid, hi) if area < target else (lo, mid)
-    return 0.5 * (lo + hi)
+    return brentq(lambda draft: sum(segment_area(r, draft - k * d) for k in range(nlayers)) - target,
+                  0.0, h, xtol=1e-15 * h, rtol=4 * np.finfo(float).eps)
 
 
 def lattice(params: dict):
@@ -202,50 +191,11 @@ def read_summary(path) -> dict:
 
 
 # ------------------------------------------------------------------------- running
-def _deck_cmdargs(p: dict) -> list:
-    args = []
-    for key, value in p.items():
-        args += ["-var", key, str(value)]
-    return args
-
-
-def run_deck(params: dict, workdir, nprocs: int = 1, deck: Path = DECK, timeout=None,
-             quiet: bool = True) -> Path:
-    """Run the deck in ``workdir`` (created) through the lammps module; return workdir.
-
-    Each run is its own process (``python -m icedem.two_floe run``), under mpirun when
-    ``nprocs > 1``, so runs can go side by side and a failing run cannot take the caller down.
-    """
-    p = check_params(params)
-    workdir = Path(workdir)
-    workdir.mkdir(parents=True, exist_ok=True)
-    p = {k: v for k, v in p.items() if k != "prefix"}
-    python_ice = env.ROOT / "scripts" / "python-ice"
-    cmd = [str(python_ice)]
-    if nprocs > 1:
-        cmd += ["-np", str(nprocs)]
-    cmd += ["-m", "icedem.two_floe", "run", "--deck", str(deck)]
-    for key, value in p.items():
-        cmd += ["--var", f"{key}={value}"]
-    proc = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, timeout=timeout)
-    (workdir / "driver.out").write_text(proc.stdout + proc.stderr)
-    if proc.returncode != 0:
-        log = workdir / "log.lammps"
-        tail = log.read_text()[-2000:] if log.exists() else ""
-        raise RuntimeError(f"two_floe_2d run in {workdir} failed ({proc.returncode}):\n"
-                           f"{proc.stderr[-2000:]}\n{tail}")
-    if not quiet:
-        print(proc.stdout)
-    return workdir
-
-
-def _run_here(deck: Path, variables: dict) -> None:
-    """Body of ``python -m icedem.two_floe run``: one deck run in the current directory."""
-    lmp = env.lammps(cmdargs=["-log", "log.lammps"] + _deck_cmdargs(variables))
-    try:
-        lmp.file(str(deck))
-    finally:
-        lmp.close()
+def run_deck(params: dict, workdir, nprocs: int = 1, deck_file: Path = DECK, timeout=None) -> Path:
+    """Check the variables, then run the deck in ``workdir`` (created, icedem.deck.run); return
+    workdir."""
+    p = {k: v for k, v in check_params(params).items() if k != "prefix"}
+    return deck.run(deck_file, workdir, p, nprocs, timeout=timeout).workdir
 
 
 def main(argv=None) -> int:
@@ -253,15 +203,18 @@ def main(argv=None) -> int:
         prog="python -m icedem.two_floe",
         description="Two-floe 2D deck: run it, or write its lattice as a LAMMPS data file.")
     sub = parser.add_subparsers(dest="cmd", required=True)
-    run = sub.add_parser("run", help="run the deck in the current directory (checks variables)")
-    run.add_argument("--deck", default=str(DECK))
+    run = sub.add_parser("run", help="check the variables, then run the deck in the current "
+                                     "directory")
+    run.add_argument("--deck", default=str(DECK), help="deck file (default input_decks/two_floe_2d)")
     run.add_argument("--var", action="append", default=[], metavar="NAME=VALUE",
                      help="deck variable (repeatable), e.g. --var h=2.0")
     data = sub.add_parser("data", help="write the two-floe lattice as a data file")
-    data.add_argument("path")
-    data.add_argument("--var", action="append", default=[], metavar="NAME=VALUE")
-    draft = sub.add_parser("draft", help="print the lattice's equilibrium draft")
-    draft.add_argument("--var", action="append", default=[], metavar="NAME=VALUE")
+    data.add_argument("path", help="data file to write (e.g. floes.data)")
+    data.add_argument("--var", action="append", default=[], metavar="NAME=VALUE",
+                      help="deck variable (repeatable), e.g. --var h=2.0")
+    draft = sub.add_parser("draft", help="print the lattice's equilibrium draft (m)")
+    draft.add_argument("--var", action="append", default=[], metavar="NAME=VALUE",
+                       help="deck variable (repeatable), e.g. --var h=2.0")
     args = parser.parse_args(argv)
     variables = {}
     for item in args.var:
@@ -275,7 +228,7 @@ def main(argv=None) -> int:
         print(f"ERROR: {exc}", file=sys.stderr)
         return 2
     if args.cmd == "run":
-        _run_here(Path(args.deck), {k: v for k, v in variables.items()})
+        run_deck(variables, Path.cwd(), deck_file=Path(args.deck))
     elif args.cmd == "data":
         print(write_data_file(args.path, p))
     else:
