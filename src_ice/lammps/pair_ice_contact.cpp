@@ -8,6 +8,7 @@
 #include "contact_history.h"
 #include "ice_cite.h"
 #include "ice_param.h"
+#include "core/block_contact.h"
 #include "core/contact.h"
 #include "core/timestep.h"
 
@@ -327,6 +328,7 @@ void PairIceContact::init_style()
       &PairIceContact::eval<1, 1, 0, 0>, &PairIceContact::eval<1, 1, 0, 1>,
       &PairIceContact::eval<1, 1, 1, 0>, &PairIceContact::eval<1, 1, 1, 1>};
   evalfn = table[friction * 8 + plastic * 4 + rolling * 2 + bonds_active];
+  law_features = friction * 4 + plastic * 2 + rolling;
 }
 
 double PairIceContact::init_one(int i, int j)
@@ -347,6 +349,7 @@ double PairIceContact::init_one(int i, int j)
     c.mu = mu[i][j];
     c.strength = strength[i][j];
     c.zeta = zeta[i][j];
+    c.law = icedem::BlockCoeff{c.E, c.ktr, c.sqrt_ktr, c.mu, c.strength, c.zeta, mu_roll};
   }
   // contact reaches at most the sum of the largest radii of the two types
   return maxrad[i] + maxrad[j];
@@ -460,7 +463,6 @@ template <int FRICTION, int PLASTIC, int ROLLING, int BONDS> void PairIceContact
   const double dt = update->dt;
   const bool dim2 = domain->dimension == 2;
   const double t2d = thickness2d;
-  const double mu_r = mu_roll;
   const double *special_lj = force->special_lj;
   const int skip = skip_bonded;
 
@@ -513,83 +515,43 @@ template <int FRICTION, int PLASTIC, int ROLLING, int BONDS> void PairIceContact
       const Vec3 nrm = rinv * d;
       const double ra = radius[a], rb = radius[b];
       const double delta = radsum - r;
-      const Vec3 dv{v[a][0] - v[b][0], v[a][1] - v[b][1], v[a][2] - v[b][2]};
-      const double vn = icedem::dot(dv, nrm);
-      const double meff = icedem::effective_mass(rmass[a], rmass[b]);
-      const double kn = icedem::block_normal_stiffness(c.E, ra, rb);
-      const double gn = icedem::dashpot(c.zeta, kn, meff);
-      const double fdamp = -gn * vn;
+      icedem::BlockPair p;
+      p.n = nrm;
+      p.rsq = rsq;
+      p.rinv = rinv;
+      p.ra = ra;
+      p.rb = rb;
+      p.delta = delta;
+      p.depth_2d = dim2 ? (t2d > 0.0 ? t2d : 2.0 * std::min(ra, rb)) : 0.0;
+      p.dv = Vec3{v[a][0] - v[b][0], v[a][1] - v[b][1], v[a][2] - v[b][2]};
+      if (FRICTION || ROLLING) {
+        p.wa = icedem::from_array(omega[a]);
+        p.wb = icedem::from_array(omega[b]);
+      }
+      p.meff = icedem::effective_mass(rmass[a], rmass[b]);
 
       double *hi = nullptr, *hj = nullptr;
+      icedem::BlockHistory h;
       if (HISTORY) {
         hi = history->touch(i, tag[j], hint[2 * jj]);
         if (j < nlocal) hj = history->touch(j, tag[i], hint[2 * jj + 1]);
+        h.xi = Vec3{hi[H_XI0], hi[H_XI1], hi[H_XI2]};
+        h.delta_p = hi[H_DELTA_P];
       }
-
-      double fn, energy_n;
-      bool on_cap = false;
-      double delta_p = 0.0;
-      if (PLASTIC) {
-        delta_p = hi[H_DELTA_P];
-        double fcap = std::numeric_limits<double>::infinity();
-        if (c.strength > 0.0) {
-          const double a_sq = icedem::contact_radius_sq_inv(ra, rb, rsq, rinv);
-          const double area = dim2 ? icedem::contact_area_2d(a_sq, t2d > 0.0 ? t2d : 2.0 * std::min(ra, rb))
-                                   : icedem::contact_area_3d(a_sq);
-          fcap = c.strength * area;
+      const icedem::BlockForces out =
+          icedem::block_contact<FRICTION, PLASTIC, ROLLING>(c.law, p, h, dt, update_history);
+      if (HISTORY && update_history)
+        for (double *hs : {hi, hj}) {
+          if (!hs) continue;
+          hs[H_XI0] = h.xi.x;
+          hs[H_XI1] = h.xi.y;
+          hs[H_XI2] = h.xi.z;
+          hs[H_DELTA_P] = h.delta_p;
+          hs[H_PLASTIC] = out.on_cap ? 1.0 : 0.0;
+          hs[H_SLIDING] = out.sliding ? 1.0 : 0.0;
         }
-        const double fe = icedem::plastic_normal(kn, delta, fcap, delta_p, on_cap);
-        fn = icedem::capped_normal(fe, fdamp, fcap);
-        energy_n = 0.5 * fe * fe / kn;
-      } else {
-        fn = kn * delta + fdamp;
-        energy_n = 0.5 * kn * delta * delta;
-      }
-
-      Vec3 fvec = fn * nrm;
-      Vec3 tq_a, tq_b;
-      bool sliding = false;
-      double energy_t = 0.0;
-      if (FRICTION) {
-        const Vec3 wa = icedem::from_array(omega[a]), wb = icedem::from_array(omega[b]);
-        const Vec3 vt = icedem::tangential_velocity(dv, wa, wb, ra, rb, nrm);
-        Vec3 xi{hi[H_XI0], hi[H_XI1], hi[H_XI2]};
-        if (update_history) xi = icedem::rotate_spring(xi, nrm) + dt * vt;
-        const double kt = c.ktr * kn;
-        const double gt = gn * c.sqrt_ktr;    // = dashpot(zeta, kt, meff)
-        const Vec3 ft = icedem::coulomb_friction(xi, vt, kt, gt, c.mu, fn, sliding);
-        fvec = fvec + ft;
-        const Vec3 nxft = icedem::cross(nrm, ft);
-        tq_a = -ra * nxft;
-        tq_b = -rb * nxft;
-        energy_t = 0.5 * kt * icedem::dot(xi, xi);
-        if (update_history) {
-          hi[H_XI0] = xi.x;
-          hi[H_XI1] = xi.y;
-          hi[H_XI2] = xi.z;
-          if (hj) {
-            hj[H_XI0] = xi.x;
-            hj[H_XI1] = xi.y;
-            hj[H_XI2] = xi.z;
-          }
-        }
-      }
-      if (ROLLING) {
-        const Vec3 wrel{omega[a][0] - omega[b][0], omega[a][1] - omega[b][1], omega[a][2] - omega[b][2]};
-        const Vec3 mr = icedem::rolling_torque(wrel, mu_r, icedem::effective_radius(ra, rb), fn);
-        tq_a = tq_a + mr;
-        tq_b = tq_b - mr;
-      }
-      if (HISTORY && update_history) {
-        hi[H_DELTA_P] = delta_p;
-        hi[H_PLASTIC] = on_cap ? 1.0 : 0.0;
-        hi[H_SLIDING] = sliding ? 1.0 : 0.0;
-        if (hj) {
-          hj[H_DELTA_P] = delta_p;
-          hj[H_PLASTIC] = hi[H_PLASTIC];
-          hj[H_SLIDING] = hi[H_SLIDING];
-        }
-      }
+      const Vec3 &fvec = out.f, &tq_a = out.torque_a, &tq_b = out.torque_b;
+      const bool on_cap = out.on_cap, sliding = out.sliding;
 
       // force fvec and torque tq_a act on a; -fvec and tq_b on b
       const double sgn = swap ? -1.0 : 1.0;
@@ -610,7 +572,7 @@ template <int FRICTION, int PLASTIC, int ROLLING, int BONDS> void PairIceContact
       if (PLASTIC && on_cap) nplastic += w;
       if (FRICTION && sliding) nsliding += w;
 
-      if (evflag) ev_tally_xyz(i, j, nlocal, 0, energy_n + energy_t, 0.0, fvec.x, fvec.y, fvec.z, d.x, d.y, d.z);
+      if (evflag) ev_tally_xyz(i, j, nlocal, 0, out.energy, 0.0, fvec.x, fvec.y, fvec.z, d.x, d.y, d.z);
     }
   }
   if (HISTORY) history->end_step(update_history);
@@ -633,52 +595,65 @@ bool PairIceContact::single_in_contact(int i, int j, double rsq, double &fforce)
 
 /* ---------------------------------------------------------------------- */
 
-// normal force / r as fforce; svector: fn, |ft|, overlap, plastic offset, plastic, sliding
-// (from the stored history; the tangential force is the stored spring force k_t |xi|)
+namespace {
+// the core law with the features compute() runs with (chosen at init), for single()
+icedem::BlockForces block_law(int features, const icedem::BlockCoeff &c, const icedem::BlockPair &p,
+                              icedem::BlockHistory &h)
+{
+  using icedem::block_contact;
+  switch (features) {
+    case 0: return block_contact<false, false, false>(c, p, h, 0.0, false);
+    case 1: return block_contact<false, false, true>(c, p, h, 0.0, false);
+    case 2: return block_contact<false, true, false>(c, p, h, 0.0, false);
+    case 3: return block_contact<false, true, true>(c, p, h, 0.0, false);
+    case 4: return block_contact<true, false, false>(c, p, h, 0.0, false);
+    case 5: return block_contact<true, false, true>(c, p, h, 0.0, false);
+    case 6: return block_contact<true, true, false>(c, p, h, 0.0, false);
+    default: return block_contact<true, true, true>(c, p, h, 0.0, false);
+  }
+}
+}    // namespace
+
+// normal force / r as fforce; svector: fn, |ft|, overlap, plastic offset, plastic, sliding.
+// The law is compute()'s (core block_contact), evaluated from the lower-ID atom's side with the
+// stored history and the current velocities, without moving the history on.
 double PairIceContact::single(int i, int j, int itype, int jtype, double rsq, double /*factor_coul*/,
                               double /*factor_lj*/, double &fforce)
 {
   if (!single_in_contact(i, j, rsq, fforce)) return 0.0;
-  const double radsum = atom->radius[i] + atom->radius[j];
-  const Coeff &c = coeffs[itype][jtype];
+  const tagint *tag = atom->tag;
+  const int a = tag[i] < tag[j] ? i : j, b = a == i ? j : i;
+  double **x = atom->x, **v = atom->v, **omega = atom->omega;
   const double r = std::sqrt(rsq);
-  const double ra = atom->radius[i], rb = atom->radius[j];
-  const double delta = radsum - r;
-  const double kn = icedem::block_normal_stiffness(c.E, ra, rb);
-  const double *h = history_active ? history->find(i, atom->tag[j]) : nullptr;
-  const double delta_p = h ? h[H_DELTA_P] : 0.0;
-  double **x = atom->x, **v = atom->v;
-  const Vec3 nrm = (1.0 / r) * Vec3{x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
-  const Vec3 dv{v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]};
-  const double meff = icedem::effective_mass(atom->rmass[i], atom->rmass[j]);
-  const double fdamp = -icedem::dashpot(c.zeta, kn, meff) * icedem::dot(dv, nrm);
-  double fn, fe;
-  if (c.strength > 0.0) {
-    const double a_sq = icedem::contact_radius_sq(ra, rb, r);
-    const double area = domain->dimension == 2
-        ? icedem::contact_area_2d(a_sq, thickness2d > 0.0 ? thickness2d : 2.0 * std::min(ra, rb))
-        : icedem::contact_area_3d(a_sq);
-    const double fcap = c.strength * area;
-    fe = std::max(0.0, std::min(kn * (delta - delta_p), fcap));
-    fn = icedem::capped_normal(fe, fdamp, fcap);
-  } else {
-    fe = kn * delta;
-    fn = fe + fdamp;
-  }
-  fforce = fn / r;
-  svector[0] = fn;
+  icedem::BlockPair p;
+  p.rsq = rsq;
+  p.rinv = 1.0 / r;
+  p.n = p.rinv * Vec3{x[a][0] - x[b][0], x[a][1] - x[b][1], x[a][2] - x[b][2]};
+  p.ra = atom->radius[a];
+  p.rb = atom->radius[b];
+  p.delta = p.ra + p.rb - r;
+  p.depth_2d = domain->dimension == 2 ? (thickness2d > 0.0 ? thickness2d : 2.0 * std::min(p.ra, p.rb)) : 0.0;
+  p.dv = Vec3{v[a][0] - v[b][0], v[a][1] - v[b][1], v[a][2] - v[b][2]};
+  p.wa = icedem::from_array(omega[a]);
+  p.wb = icedem::from_array(omega[b]);
+  p.meff = icedem::effective_mass(atom->rmass[a], atom->rmass[b]);
+  const double *h = history_active ? history->find(i, tag[j]) : nullptr;
+  icedem::BlockHistory hist;
   if (h) {
-    const Vec3 xi{h[H_XI0], h[H_XI1], h[H_XI2]};
-    svector[1] = c.ktr * kn * icedem::norm(xi);
-    if (c.mu > 0.0) svector[1] = std::min(svector[1], c.mu * std::fabs(fn));
-    svector[3] = delta_p;
+    hist.xi = Vec3{h[H_XI0], h[H_XI1], h[H_XI2]};
+    hist.delta_p = h[H_DELTA_P];
+  }
+  const icedem::BlockForces out = block_law(law_features, coeffs[itype][jtype].law, p, hist);
+  fforce = out.fn / r;
+  svector[0] = out.fn;
+  svector[1] = icedem::norm(out.f - out.fn * p.n);
+  svector[2] = p.delta;
+  if (h) {
+    svector[3] = hist.delta_p;
     svector[4] = h[H_PLASTIC];
     svector[5] = h[H_SLIDING];
   }
-  svector[2] = delta;
-  double energy = 0.5 * fe * fe / kn;
-  if (h) energy += 0.5 * c.ktr * kn * (h[H_XI0] * h[H_XI0] + h[H_XI1] * h[H_XI1] + h[H_XI2] * h[H_XI2]);
-  return energy;
+  return out.energy;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -16,6 +16,8 @@
 
 #include "pair.h"
 
+#include "core/block_contact.h"
+
 #include <string>
 
 namespace LAMMPS_NS {
@@ -54,6 +56,7 @@ class PairIceContact : public Pair {
     double zeta = 0.0;      // damping ratio
     double nu = 0.0;        // Poisson ratio (kept for output)
     double sqrt_ktr = 0.0;  // sqrt(k_t/k_n): gamma_t = gamma_n sqrt(k_t/k_n) at equal m*
+    icedem::BlockCoeff law;    // ice/contact: the same values as the core law takes them
   };
 
   // history layout of one contact (after the partner tag)
@@ -81,6 +84,7 @@ class PairIceContact : public Pair {
   int bonds_active = 0;     // a bonded system: special-weight and bond checks run per pair
   int skip_bonded = 0;      // bonded pairs are in the list: skip those joined by an intact bond
   int history_active = 0;   // friction or plasticity on: the history is kept
+  int law_features = 0;     // friction * 4 + plasticity * 2 + rolling: the law compute() runs
 
   typedef void (PairIceContact::*EvalFn)();
   EvalFn evalfn = nullptr;
