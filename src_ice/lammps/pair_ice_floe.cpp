@@ -8,7 +8,7 @@
 #include "ice_cite.h"
 #include "ice_param.h"
 #include "core/contact.h"
-#include "core/floe.h"
+#include "core/floe_contact.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -132,6 +132,7 @@ void PairIceFloe::init_style()
       &PairIceFloe::eval_floe<1, 1, 0, 0>, &PairIceFloe::eval_floe<1, 1, 0, 1>,
       &PairIceFloe::eval_floe<1, 1, 1, 0>, &PairIceFloe::eval_floe<1, 1, 1, 1>};
   floe_evalfn = table[friction * 8 + ridging * 4 + heal * 2 + bonds_active];
+  law_features = friction * 2 + heal;
 }
 
 // ridging changes the floes' radii, so their moment of inertia must follow the current radius as a
@@ -300,125 +301,62 @@ template <int FRICTION, int RIDGE, int HEAL, int BONDS> void PairIceFloe::eval_f
       const Vec3 nrm = (1.0 / r) * d;
       const double ra = radius[a], rb = radius[b];
       const double delta = radsum - r;
-      const Vec3 dv{v[a][0] - v[b][0], v[a][1] - v[b][1], 0.0};
-      const double vn = icedem::dot(dv, nrm);
-      const double meff = icedem::effective_mass(rmass[a], rmass[b]);
-      const double kn = icedem::floe_normal_stiffness(c.E, th[a], th[b]);
-      const double fdamp = -icedem::dashpot(c.zeta, kn, meff) * vn;
+      icedem::FloePair p;
+      p.n = nrm;
+      p.r = r;
+      p.ra = ra;
+      p.rb = rb;
+      p.delta = delta;
+      p.ha = th[a];
+      p.hb = th[b];
+      p.dv = Vec3{v[a][0] - v[b][0], v[a][1] - v[b][1], 0.0};
+      if (FRICTION) {
+        p.wa = omega[a][2];
+        p.wb = omega[b][2];
+      }
+      p.meff = icedem::effective_mass(rmass[a], rmass[b]);
+      const icedem::FloeCoeff law{c.E, c.ktr, c.mu, c.strength, c.zeta, rho_w, rho_i, gravity, tau};
 
       double *hi = history->touch(i, tag[j], hint[2 * jj]);
       double *hj = j < nlocal ? history->touch(j, tag[i], hint[2 * jj + 1]) : nullptr;
-
-      int failed = hi[F_FAILED] != 0.0;
-      double delta_p = hi[F_DELTA_P];
-      double area_prev = hi[F_AREA];
-      double tfail = hi[F_TFAIL];
-      const double ffail = c.strength > 0.0 ? icedem::floe_failure_force(c.strength, th[a], th[b]) : DBL_MAX;
-
-      Vec3 xi;
-      Vec3 vt;
-      double kt = 0.0, gt = 0.0;
-      if (FRICTION) {
-        const Vec3 wa{0.0, 0.0, omega[a][2]}, wb{0.0, 0.0, omega[b][2]};
-        vt = icedem::tangential_velocity(dv, wa, wb, ra, rb, nrm);
-        xi = Vec3{hi[F_XI0], hi[F_XI1], 0.0};
-        if (update_history) xi = icedem::rotate_spring(xi, nrm) + dt * vt;
-        kt = c.ktr * kn;
-        gt = icedem::dashpot(c.zeta, kt, meff);
+      icedem::FloeHistory h{Vec3{hi[F_XI0], hi[F_XI1], 0.0}, hi[F_DELTA_P], hi[F_FAILED] != 0.0,
+                            hi[F_AREA], hi[F_TFAIL]};
+      const icedem::FloeForces out =
+          icedem::floe_contact<FRICTION, RIDGE, HEAL>(law, p, h, dt, update_history);
+      if (RIDGE && out.area_growth > 0.0) {
+        dA[i] += 0.5 * out.area_growth;
+        if (j < nlocal) dA[j] += 0.5 * out.area_growth;
       }
-
-      double fn = 0.0, fe = 0.0;
-      bool sliding = false;
-      Vec3 ft;
-      double area = 0.0;
-      if (!failed) {
-        fe = std::max(0.0, kn * (delta - delta_p));
-        fn = fe + fdamp;
-        if (FRICTION) {
-          Vec3 xi_trial = xi;
-          bool sl = false;
-          const Vec3 ft_trial = icedem::coulomb_friction(xi_trial, vt, kt, gt, c.mu, fn, sl);
-          const Vec3 ftot = fn * nrm + ft_trial;
-          if (icedem::dot(ftot, ftot) >= ffail * ffail) {
-            failed = 1;
-          } else {
-            xi = xi_trial;
-            ft = ft_trial;
-            sliding = sl;
-          }
-        } else if (std::fabs(fn) >= ffail) {
-          failed = 1;
-        }
-        if (failed) {
-          // compressive failure: from this step on the contact is a slip surface
-          area = icedem::disc_overlap_area(ra, rb, r);
-          area_prev = area;
-          tfail = 0.0;
-        }
-      }
-      if (failed) {
-        if (!RIDGE || area == 0.0) area = icedem::disc_overlap_area(ra, rb, r);
-        const double fslip = icedem::floe_slip_stress(rho_w, rho_i, gravity, th[a], th[b]) * area;
-        double fcap = fslip;
-        double phi = 0.0;
-        if (HEAL) {
-          phi = icedem::heal_fraction(tfail, tau);
-          fcap = icedem::floe_post_failure_cap(phi, fslip, ffail);
-        }
-        bool on_cap;
-        fe = icedem::plastic_normal(kn, delta, fcap, delta_p, on_cap);
-        fn = icedem::capped_normal(fe, fdamp, fcap);
-        if (FRICTION) ft = icedem::coulomb_friction(xi, vt, kt, gt, c.mu, fn, sliding);
-        if (RIDGE) {
-          const double grow = area - area_prev;
-          if (update_history && grow > 0.0) {
-            dA[i] += 0.5 * grow;
-            if (j < nlocal) dA[j] += 0.5 * grow;
-          }
-          area_prev = area;
-        }
-        if (HEAL && update_history) {
-          tfail += dt;
-          if (phi >= 1.0) failed = 0;    // healed: intact again, elastic from the current offset
-        }
-      }
-
-      if (update_history) {
-        for (double *h : {hi, hj}) {
-          if (!h) continue;
+      if (update_history)
+        for (double *hs : {hi, hj}) {
+          if (!hs) continue;
           if (FRICTION) {
-            h[F_XI0] = xi.x;
-            h[F_XI1] = xi.y;
+            hs[F_XI0] = h.xi.x;
+            hs[F_XI1] = h.xi.y;
           }
-          h[F_DELTA_P] = delta_p;
-          h[F_FAILED] = failed;
-          h[F_SLIDING] = sliding ? 1.0 : 0.0;
-          h[F_AREA] = area_prev;
-          h[F_TFAIL] = tfail;
+          hs[F_DELTA_P] = h.delta_p;
+          hs[F_FAILED] = h.failed;
+          hs[F_SLIDING] = out.sliding ? 1.0 : 0.0;
+          hs[F_AREA] = h.area;
+          hs[F_TFAIL] = h.tfail;
         }
-      }
 
-      const Vec3 fvec = fn * nrm + ft;
-      const double tz_a = FRICTION ? -ra * (nrm.x * ft.y - nrm.y * ft.x) : 0.0;
-      const double tz_b = FRICTION ? -rb * (nrm.x * ft.y - nrm.y * ft.x) : 0.0;
+      const Vec3 &fvec = out.f;
       const double sgn = swap ? -1.0 : 1.0;
       f[i][0] += sgn * fvec.x;
       f[i][1] += sgn * fvec.y;
-      if (FRICTION) torque[i][2] += swap ? tz_b : tz_a;
+      if (FRICTION) torque[i][2] += swap ? out.tz_b : out.tz_a;
       const double w = j < nlocal ? 1.0 : 0.5;
       if (j < nlocal) {
         f[j][0] -= sgn * fvec.x;
         f[j][1] -= sgn * fvec.y;
-        if (FRICTION) torque[j][2] += swap ? tz_a : tz_b;
+        if (FRICTION) torque[j][2] += swap ? out.tz_a : out.tz_b;
       }
       ncontact += w;
-      if (failed) nfailed += w;
-      if (sliding) nsliding += w;
+      if (out.failed) nfailed += w;
+      if (out.sliding) nsliding += w;
 
-      if (evflag) {
-        const double energy = 0.5 * fe * fe / kn + (FRICTION ? 0.5 * kt * icedem::dot(xi, xi) : 0.0);
-        ev_tally_xyz(i, j, nlocal, 0, energy, 0.0, fvec.x, fvec.y, 0.0, d.x, d.y, 0.0);
-      }
+      if (evflag) ev_tally_xyz(i, j, nlocal, 0, out.energy, 0.0, fvec.x, fvec.y, 0.0, d.x, d.y, 0.0);
     }
   }
   history->end_step(update_history);
@@ -435,49 +373,61 @@ template <int FRICTION, int RIDGE, int HEAL, int BONDS> void PairIceFloe::eval_f
 
 /* ---------------------------------------------------------------------- */
 
-// normal force / r as fforce; svector: fn, |ft|, overlap, plastic offset, failed, sliding
+namespace {
+// the core law with the features compute() runs with (chosen at init), for single()
+icedem::FloeForces floe_law(int features, const icedem::FloeCoeff &c, const icedem::FloePair &p,
+                            icedem::FloeHistory &h)
+{
+  using icedem::floe_contact;
+  switch (features) {
+    case 0: return floe_contact<false, false, false>(c, p, h, 0.0, false);
+    case 1: return floe_contact<false, false, true>(c, p, h, 0.0, false);
+    case 2: return floe_contact<true, false, false>(c, p, h, 0.0, false);
+    default: return floe_contact<true, false, true>(c, p, h, 0.0, false);
+  }
+}
+}    // namespace
+
+// normal force / r as fforce; svector: fn, |ft|, overlap, plastic offset, failed, sliding.
+// The law is compute()'s (core floe_contact), evaluated from the lower-ID floe's side with the
+// stored history and the current velocities, without moving the history on.
 double PairIceFloe::single(int i, int j, int itype, int jtype, double rsq, double /*factor_coul*/,
                            double /*factor_lj*/, double &fforce)
 {
   if (!single_in_contact(i, j, rsq, fforce)) return 0.0;
-  const double ri = atom->radius[i], rj = atom->radius[j];
+  const tagint *tag = atom->tag;
+  const int a = tag[i] < tag[j] ? i : j, b = a == i ? j : i;
   const double *th = atom->dvector[thickness_index];
   const Coeff &c = coeffs[itype][jtype];
-  const double r = std::sqrt(rsq);
-  const double delta = ri + rj - r;
-  const double kn = icedem::floe_normal_stiffness(c.E, th[i], th[j]);
-  const double *h = history->find(i, atom->tag[j]);
-  double **x = atom->x, **v = atom->v;
-  const Vec3 nrm = (1.0 / r) * Vec3{x[i][0] - x[j][0], x[i][1] - x[j][1], 0.0};
-  const Vec3 dv{v[i][0] - v[j][0], v[i][1] - v[j][1], 0.0};
-  const double meff = icedem::effective_mass(atom->rmass[i], atom->rmass[j]);
-  const double fdamp = -icedem::dashpot(c.zeta, kn, meff) * icedem::dot(dv, nrm);
-  const double delta_p = h ? h[F_DELTA_P] : 0.0;
-  double fe = std::max(0.0, kn * (delta - delta_p));
-  double fn = fe + fdamp;
-  if (h && h[F_FAILED] != 0.0) {
-    double fcap = icedem::floe_slip_stress(rho_w, rho_i, gravity, th[i], th[j]) *
-        icedem::disc_overlap_area(ri, rj, r);
-    if (heal_tau > 0.0)
-      fcap = icedem::floe_post_failure_cap(icedem::heal_fraction(h[F_TFAIL], heal_tau), fcap,
-                                           icedem::floe_failure_force(c.strength, th[i], th[j]));
-    fe = std::min(fe, fcap);
-    fn = icedem::capped_normal(fe, fdamp, fcap);
-  }
-  fforce = fn / r;
-  svector[0] = fn;
-  svector[2] = delta;
-  double energy = 0.5 * fe * fe / kn;
+  double **x = atom->x, **v = atom->v, **omega = atom->omega;
+  icedem::FloePair p;
+  p.r = std::sqrt(rsq);
+  p.n = (1.0 / p.r) * Vec3{x[a][0] - x[b][0], x[a][1] - x[b][1], 0.0};
+  p.ra = atom->radius[a];
+  p.rb = atom->radius[b];
+  p.delta = p.ra + p.rb - p.r;
+  p.ha = th[a];
+  p.hb = th[b];
+  p.dv = Vec3{v[a][0] - v[b][0], v[a][1] - v[b][1], 0.0};
+  p.wa = omega[a][2];
+  p.wb = omega[b][2];
+  p.meff = icedem::effective_mass(atom->rmass[a], atom->rmass[b]);
+  const double *h = history->find(i, tag[j]);
+  icedem::FloeHistory hist;
+  if (h) hist = icedem::FloeHistory{Vec3{h[F_XI0], h[F_XI1], 0.0}, h[F_DELTA_P], h[F_FAILED] != 0.0,
+                                    h[F_AREA], h[F_TFAIL]};
+  const icedem::FloeCoeff law{c.E, c.ktr, c.mu, c.strength, c.zeta, rho_w, rho_i, gravity, heal_tau};
+  const icedem::FloeForces out = floe_law(law_features, law, p, hist);
+  fforce = out.fn / p.r;
+  svector[0] = out.fn;
+  svector[1] = icedem::norm(out.f - out.fn * p.n);
+  svector[2] = p.delta;
   if (h) {
-    const double kt = c.ktr * kn;
-    const double xi2 = h[F_XI0] * h[F_XI0] + h[F_XI1] * h[F_XI1];
-    svector[1] = std::min(kt * std::sqrt(xi2), c.mu * std::fabs(fn));
-    svector[3] = delta_p;
+    svector[3] = hist.delta_p;
     svector[4] = h[F_FAILED];
     svector[5] = h[F_SLIDING];
-    energy += 0.5 * kt * xi2;
   }
-  return energy;
+  return out.energy;
 }
 
 void PairIceFloe::write_restart_settings(FILE *fp)
