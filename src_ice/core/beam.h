@@ -125,16 +125,6 @@ inline BeamStiffness beam_stiffness(double E, double nu, const Section &s, doubl
   return k;
 }
 
-// Closed forms of beam theory that the tests and the lattice builder compare against.
-// Cantilever tip deflection under an end load P: P L^3/(3EI) + P L/(kappa G A) (Timoshenko 1921).
-constexpr double cantilever_deflection(double P, double L, double E, double I, double G, double kappa,
-                                       double A, bool timoshenko)
-{
-  return P * L * L * L / (3.0 * E * I) + (timoshenko ? P * L / (kappa * G * A) : 0.0);
-}
-// Twist of a shaft under an end torque T: T L / (G J).
-constexpr double torsion_angle(double T, double L, double G, double J) { return T * L / (G * J); }
-
 // Damping coefficients of one bond: c = 2 zeta sqrt(k m_eff) for each mode.
 struct BeamDamping {
   double c_a = 0.0;    // axial, on dL/dt, with m_eff = m1 m2/(m1+m2)

@@ -100,18 +100,6 @@ inline double wetted_surface(int dimension, double r, double h)
   return dimension == 3 ? cap_wetted_area(r, h) : segment_wetted_length(r, h);
 }
 
-// Floating draft: the h in [0, 2r] with Vsub(h) = (rho_i/rho_w) Vfull, by bisection on the monotone Vsub.
-inline double floating_draft(int dimension, double r, double density_ratio)
-{
-  const double target = std::clamp(density_ratio, 0.0, 1.0) * full_measure(dimension, r);
-  double lo = 0.0, hi = 2.0 * r;
-  for (int it = 0; it < 200 && hi - lo > 1e-15 * r; ++it) {
-    const double mid = 0.5 * (lo + hi);
-    (submerged_measure(dimension, r, mid) < target ? lo : hi) = mid;
-  }
-  return 0.5 * (lo + hi);
-}
-
 // Largest water-plane area over a sphere's or disc's heave range, at its centre: pi r^2 (3D), the chord 2r
 // per unit depth (2D); the heave stiffness is rho_w g times it (hydrostatics, d(rho_w g V_sub)/dh = rho_w g A_w).
 inline double waterplane_area_max(int dimension, double r)
@@ -145,12 +133,6 @@ inline double column_buoyancy_potential(double footprint, double height, double 
 {
   if (e <= 0.0) return 0.0;
   return e <= height ? 0.5 * footprint * e * e : footprint * height * (e - 0.5 * height);
-}
-
-// Floating draft of a column: A d rho_w = A H rho_i, so d = H rho_i / rho_w (clamped to [0, H]; Archimedes).
-inline double column_draft(double height, double density_ratio)
-{
-  return height * std::clamp(density_ratio, 0.0, 1.0);
 }
 
 // Wetted surface of a column at depth d > 0: bottom plus sides, 3D A + 4 sqrt(A) d (square prism), 2D w + 2 d (per unit depth).

@@ -30,27 +30,6 @@ inline double tangential_stiffness_ratio(double nu) { return 2.0 * (1.0 - nu) / 
 // gamma = 2 zeta sqrt(k m*): dashpot coefficient of a linear oscillator with damping ratio zeta
 inline double dashpot(double zeta, double k, double m) { return 2.0 * zeta * std::sqrt(k * m); }
 
-// e = exp(-zeta pi / sqrt(1 - zeta^2)): restitution of a linear spring-dashpot contact, zeta < 1
-// (e.g. Schwager & Poeschel 2007); contact ends when the overlap returns to zero
-inline double restitution_linear(double zeta)
-{
-  return zeta >= 1.0 ? 0.0 : std::exp(-zeta * kPi / std::sqrt(1.0 - zeta * zeta));
-}
-
-// t_c = pi / (omega_0 sqrt(1 - zeta^2)): duration of that contact, omega_0 = sqrt(k/m*)
-inline double contact_duration_linear(double zeta, double k, double m)
-{
-  return kPi / (std::sqrt(k / m) * std::sqrt(1.0 - zeta * zeta));
-}
-
-// a^2 = r1^2 - x^2, x = (d^2 + r1^2 - r2^2) / (2d): squared radius of the circle (3D) or half
-// chord (2D) where two spheres/discs at centre distance d intersect (lens geometry)
-inline double contact_radius_sq(double r1, double r2, double d)
-{
-  const double x = (d * d + r1 * r1 - r2 * r2) / (2.0 * d);
-  return std::max(0.0, r1 * r1 - x * x);
-}
-
 // the same a^2 from d^2 and 1/d (no division, for the inner loop)
 inline double contact_radius_sq_inv(double r1, double r2, double d2, double dinv)
 {

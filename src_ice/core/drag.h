@@ -112,24 +112,6 @@ inline double implicit_drag(double v0, double fo, double gsum, double ssum, doub
   return ssum - gsum * v1;
 }
 
-// Closed-form coast-down of m dv/dt = -c |v| v: v(t) = v0 / (1 + c |v0| t / m).
-inline double coast_down_velocity(double v0, double c_over_m, double t)
-{
-  return v0 / (1.0 + c_over_m * std::fabs(v0) * t);
-}
-
-// Terminal speed of m g = c v^2: v_t = sqrt(m g / c).
-inline double terminal_speed(double force, double c)
-{
-  return std::sqrt(force / c);
-}
-
-// Explicit stability limit of quadratic drag, dt_max = m / (c |du|) (forward Euler overshoots beyond it).
-inline double explicit_drag_limit(double mass, double c, double du)
-{
-  return mass / (c * std::fabs(du));
-}
-
 }    // namespace icedem
 
 #endif

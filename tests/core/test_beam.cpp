@@ -1,4 +1,5 @@
 // Unit tests of the beam bond laws (core/beam.h) against closed forms of beam theory.
+#include "reference.h"
 #include "core/beam.h"
 
 #include <gtest/gtest.h>

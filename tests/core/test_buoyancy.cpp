@@ -1,4 +1,5 @@
 // Core buoyancy laws (src_ice/core/buoyancy.h) against closed forms and independent quadrature.
+#include "reference.h"
 #include "core/buoyancy.h"
 
 #include <gtest/gtest.h>

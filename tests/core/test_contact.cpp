@@ -1,4 +1,5 @@
 // Unit tests of the ice/contact laws (src_ice/core/contact.h) against closed forms.
+#include "reference.h"
 #include "core/contact.h"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,5 @@
 // Core drag laws (src_ice/core/drag.h): projected areas and the implicit update.
+#include "reference.h"
 #include "core/drag.h"
 
 #include <gtest/gtest.h>
