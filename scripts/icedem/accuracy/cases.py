@@ -47,6 +47,7 @@ class Case:
     analytic: float = 0.0
     run: object = None          # run(setting, workdir) -> measured value
     critical: float = 0.0       # the step the settings are fractions of (s)
+    absolute: bool = False      # error |value - analytic| (a number in [0, 1]) instead of relative
     notes: list = field(default_factory=list)
 
 
@@ -267,9 +268,9 @@ def contact_omega():
 
 
 def _restitution_run(factor, workdir, critical, zeta, phases=4):
-    """Restitution of a head-on impact at 1 m/s, as the RMS over ``phases`` contact onsets
-    spread evenly over one step (the gap closes at 1 m/s), returned as e_th (1 + rms error):
-    the error of one impact depends on where in a step contact begins."""
+    """Restitution of a head-on impact at 1 m/s, as e_th + the RMS of e - e_th over ``phases``
+    contact onsets spread evenly over one step (the gap closes at 1 m/s): the error of one
+    impact depends on where in a step contact begins."""
     dt = factor * critical
     omega = contact_omega()
     t_contact = math.pi / (omega * math.sqrt(1 - zeta * zeta))
@@ -301,8 +302,8 @@ run {steps}
 print "e $((vx[2]-vx[1])/1.0:%.17g)"
 """
         e = _value(deck.run("impact", workdir / f"phase{k}", text=text).log, "e")
-        errors.append(e / restitution(zeta) - 1.0)
-    return restitution(zeta) * (1.0 + math.sqrt(np.mean(np.square(errors))))
+        errors.append(e - restitution(zeta))
+    return restitution(zeta) + math.sqrt(np.mean(np.square(errors)))
 
 
 def restitution(zeta):
@@ -354,6 +355,7 @@ def all_cases(size: str, workdir) -> list:
             "without damping the scheme is time-reversible and the onset and separation errors "
             "cancel to first order" if zeta == 0 else
             "the dashpot sees half-step velocities, half a step late",
-            "restitution e (RMS over 4 onset phases)", restitution(zeta),
-            lambda f, wd, z=zeta: _restitution_run(f, wd, crit_contact, z), crit_contact))
+            "restitution e (e_th + RMS error over 4 onset phases)", restitution(zeta),
+            lambda f, wd, z=zeta: _restitution_run(f, wd, crit_contact, z), crit_contact,
+            absolute=True))
     return cases

@@ -11,7 +11,8 @@ from icedem.plotting import pyplot, save_figure
 def write_csv(path: Path, result: dict) -> Path:
     with open(path, "w", newline="") as fh:
         w = csv.writer(fh)
-        w.writerow([result["variable"], "dt_s", "value", "analytic", "relative_error", "wall_s"])
+        w.writerow([result["variable"], "dt_s", "value", "analytic",
+                    "absolute_error" if result["absolute"] else "relative_error", "wall_s"])
         for p in result["points"]:
             w.writerow([f"{p['setting']:g}", f"{p['setting'] * result['critical_s']:.6g}",
                         f"{p['value']:.15g}", f"{result['analytic']:.15g}", f"{p['error']:.6e}",
@@ -32,7 +33,8 @@ def figure(path: Path, result: dict) -> Path:
         ax.annotate(f"{p['setting']:g}", (t, e), textcoords="offset points", xytext=(4, 4),
                     fontsize=8)
     ax.set_xlabel("wall time of the run (s)")
-    ax.set_ylabel(f"relative error of the {result['quantity'].split(' (')[0]}")
+    kind = "absolute" if result["absolute"] else "relative"
+    ax.set_ylabel(f"{kind} error of the {result['quantity'].split(' (')[0]}")
     order = result["observed_order"]
     ax.set_title(f"{result['case']}: labels = {result['variable']}\n"
                  f"order observed {order:.2f}" if order is not None else
@@ -41,6 +43,11 @@ def figure(path: Path, result: dict) -> Path:
     ax.grid(alpha=0.3, which="both")
     save_figure(fig, path, dpi=100)
     return path
+
+
+DISAGREEMENT = ("the error has not reached its asymptotic range at the finest step run, so the "
+                "fitted slope (over steps at most 0.3 of the reference) mixes regimes; the table "
+                "shows where it starts to fall at the expected rate.")
 
 
 def _order(x):
@@ -63,14 +70,20 @@ def markdown(results: list, command: str, size: str) -> str:
         out.append(f"| {r['case']} | {r['variable']} | {_order(r['expected_order'])} | "
                    f"{_order(r['observed_order'])} | {'yes' if r['agrees'] else 'no'} | "
                    f"{r['max_error']:.2e} | {ch['0.1']} | {ch['0.05']} | {ch['0.01']} |")
-    out += ["", "The cheapest setting is the largest step factor whose error is within the "
-            "target (— if none is); an error target is met at every stable step where the "
-            "column shows the coarsest setting.", ""]
+    out += ["", "The cheapest setting is the coarsest step factor whose error, and that of every "
+            "finer one, is within the target (None if none is). Restitution errors are absolute "
+            "(e is a number in [0, 1]), the others relative. These are steps of the cases' own "
+            "reference (the critical step ice/timestep reports, 2/omega of the heave or of the "
+            "undamped contact); the styles' own checks refuse steps beyond theirs, which for "
+            "damped contacts lie well below 2/omega_n (docs/pair_ice_contact.md).", ""]
     for r in results:
         out += [f"## {r['case']}: {r['title']}", "",
                 f"Analytic {r['quantity']}: {r['analytic']:.10g}. Reference step: "
                 f"{r['critical_s']:.6g} s. Expected order: {_order(r['expected_order'])} "
-                f"({r['derivation']}). Observed: {_order(r['observed_order'])}.", "",
+                f"({r['derivation']}). Observed: {_order(r['observed_order'])}. Error: "
+                f"{'absolute (e is a number in [0, 1])' if r['absolute'] else 'relative'}.", "",
+                *([f"The observed order differs from the expected one: {DISAGREEMENT}", ""]
+                  if not r["agrees"] else []),
                 f"![{r['case']}](accuracy/{r['case']}.png)", "",
                 f"| {r['variable']} | value | relative error | wall (s) |", "|---|---|---|---|"]
         for p in r["points"]:

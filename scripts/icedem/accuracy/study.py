@@ -20,7 +20,7 @@ TARGETS = (0.10, 0.05, 0.01)
 class Point:
     setting: float
     value: float
-    error: float        # |value / analytic - 1|
+    error: float        # |value / analytic - 1|, or |value - analytic| for absolute cases
     wall_s: float       # wall time of the run, engine start included
 
 
@@ -30,7 +30,7 @@ def sweep(case, workdir, log=print) -> list:
         start = time.perf_counter()
         value = case.run(setting, workdir / case.name / f"s{k}")
         wall = time.perf_counter() - start
-        error = abs(value / case.analytic - 1.0)
+        error = abs(value - case.analytic) if case.absolute else abs(value / case.analytic - 1.0)
         points.append(Point(setting, value, error, wall))
         log(f"  {case.name}: {case.variable} = {setting:g}: error {error:.3e} ({wall:.2f} s)")
     return points
@@ -69,6 +69,7 @@ def summary(case, points) -> dict:
     order = fitted_order(points)
     return {"case": case.name, "title": case.title, "variable": case.variable,
             "quantity": case.quantity, "analytic": case.analytic, "critical_s": case.critical,
+            "absolute": case.absolute,
             "expected_order": case.expected_order, "derivation": case.derivation,
             "observed_order": order, "agrees": order_agrees(case, order),
             "max_error": max(p.error for p in points),
