@@ -12,6 +12,7 @@
 #include "core/beam.h"
 #include "fix_ice_beam_breaks.h"
 #include "fix_ice_store.h"
+#include "fix_ice_velocities.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -308,6 +309,7 @@ void BondIceBeam::init_style()
   breaks = nullptr;
   for (auto *f : modify->get_fix_by_style("^ice/beam/breaks$"))
     if (!breaks) breaks = dynamic_cast<FixIceBeamBreaks *>(f);
+  velocities = damp_flag ? FixIceVelocities::use(lmp, "Bond style ice/beam") : nullptr;
 
   nslot = -1;    // remap the bond list at the first compute
   need_check = true;
@@ -603,6 +605,12 @@ void BondIceBeam::compute(int eflag, int vflag)
     }
   }
 
+  // the dashpots see atom->v and atom->omega, except at the setup of a run that continues the
+  // last evaluation, where they see the velocities of that evaluation (fix_ice_velocities.h)
+  vel = atom->v;
+  omg = atom->omega;
+  if (velocities && update->setupflag) velocities->setup_velocities(vel, omg);
+
   (this->*kernel[evflag ? 1 : 0])(eflag);
 }
 
@@ -673,7 +681,7 @@ ICEDEM_HOT void BondIceBeam::eval_body(int eflag)
   const int nlocal = atom->nlocal;
   const int newton_bond = force->newton_bond;
   const tagint *tag = atom->tag;
-  double **x = atom->x, **v = atom->v, **omega = atom->omega, **quat = atom->quat;
+  double **x = atom->x, **v = vel, **omega = omg, **quat = atom->quat;
   double **f = atom->f, **torque = atom->torque;
   double **vals = store->values;
   const int *kind = section_kind;

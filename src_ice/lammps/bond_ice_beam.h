@@ -84,6 +84,8 @@ class BondIceBeam : public Bond {
   bool refresh_constants = true;    // recompute per-bond constants at the first mapping of a run
 
   class FixIceStore *store = nullptr;
+  class FixIceVelocities *velocities = nullptr;    // with damping: the velocities of the last evaluation
+  double **vel = nullptr, **omg = nullptr;          // velocities the dashpots see this evaluation
   class FixIceBeamBreaks *breaks = nullptr;
 
   // bondlist entry -> slot in the owning atom's bond list

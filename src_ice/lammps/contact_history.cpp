@@ -6,13 +6,11 @@
 #include "contact_history.h"
 
 #include "atom.h"
-#include "comm.h"
 #include "error.h"
 #include "memory.h"
 #include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
-#include "pair.h"
 #include "update.h"
 
 using namespace LAMMPS_NS;
@@ -25,8 +23,6 @@ ContactHistory::ContactHistory(LAMMPS *lmp, const std::string &style_, const std
 
 ContactHistory::~ContactHistory()
 {
-  memory->destroy(vset);
-  memory->destroy(wset);
   memory->sfree(hint_buf);
   memory->sfree(hint_offset);
 }
@@ -85,7 +81,7 @@ void ContactHistory::begin_step(NeighList *list)
   }
 }
 
-void ContactHistory::end_step(bool update_history)
+void ContactHistory::end_step()
 {
   const int nlocal = atom->nlocal;
   if (full) {
@@ -108,27 +104,6 @@ void ContactHistory::end_step(bool update_history)
     // the slots moved: the hints found this step may point at the wrong slot now; they are
     // checked against the tag before use, so only a search is lost
   }
-  if (update_history) save_velocities();
-}
-
-void ContactHistory::save_velocities()
-{
-  const int nlocal = atom->nlocal;
-  {
-    double **st = state_store->values;
-    double **v = atom->v, **omega = atom->omega;
-    const double stamp = static_cast<double>(update->ntimestep) + 1.0;
-    for (int i = 0; i < nlocal; i++) {
-      double *row = st[i];
-      row[0] = v[i][0];
-      row[1] = v[i][1];
-      row[2] = v[i][2];
-      row[3] = omega[i][0];
-      row[4] = omega[i][1];
-      row[5] = omega[i][2];
-      row[6] = stamp;
-    }
-  }
 }
 
 void ContactHistory::drop(int i, tagint partner, short &hint)
@@ -147,58 +122,6 @@ void ContactHistory::drop(int i, tagint partner, short &hint)
     last++;
   }
   tags[last] = 0.0;
-}
-
-bool ContactHistory::setup_velocities(Pair *pair, double **&v, double **&omega)
-{
-  const int nlocal = atom->nlocal;
-  const double stamp = static_cast<double>(update->ntimestep) + 1.0;
-  double **st = state_store->values;
-  int any = 0;
-  for (int i = 0; i < nlocal && !any; i++)
-    if (st[i][6] == stamp) any = 1;
-  int anyall = 0;
-  MPI_Allreduce(&any, &anyall, 1, MPI_INT, MPI_MAX, world);
-  if (!anyall) return false;
-
-  if (atom->nmax > nmax_set) {
-    nmax_set = atom->nmax;
-    memory->destroy(vset);
-    memory->destroy(wset);
-    memory->create(vset, nmax_set, 3, "ice/contact:vset");
-    memory->create(wset, nmax_set, 3, "ice/contact:wset");
-  }
-  for (int i = 0; i < nlocal; i++) {
-    const bool saved = st[i][6] == stamp;
-    for (int k = 0; k < 3; k++) {
-      vset[i][k] = saved ? st[i][k] : atom->v[i][k];
-      wset[i][k] = saved ? st[i][3 + k] : atom->omega[i][k];
-    }
-  }
-  comm->forward_comm(pair, 6);
-  v = vset;
-  omega = wset;
-  return true;
-}
-
-int ContactHistory::pack_velocities(int n, const int *list, double *buf) const
-{
-  int m = 0;
-  for (int k = 0; k < n; k++) {
-    const int j = list[k];
-    for (int c = 0; c < 3; c++) buf[m++] = vset[j][c];
-    for (int c = 0; c < 3; c++) buf[m++] = wset[j][c];
-  }
-  return m;
-}
-
-void ContactHistory::unpack_velocities(int n, int first, const double *buf)
-{
-  int m = 0;
-  for (int i = first; i < first + n; i++) {
-    for (int c = 0; c < 3; c++) vset[i][c] = buf[m++];
-    for (int c = 0; c < 3; c++) wset[i][c] = buf[m++];
-  }
 }
 
 const double *ContactHistory::find(int i, tagint partner) const

@@ -3,10 +3,8 @@
    (bookkeeping, not a style).
 
    Two fix ICE/STORE per-atom stores, created by the pair style:
-   * <ID>_STATE, 8 values per atom: the atom's velocity and angular velocity
-     at the last force evaluation (the half-step values velocity Verlet hands
-     the pair), that step + 1 (0 = never), and, for ice/floe ridging, the plan
-     area lost in that step and still to be converted into thickness;
+   * <ID>_STATE, NSTATE values per atom: for ice/floe ridging, the plan
+     area lost in the last step and still to be converted into thickness;
    * <ID>, maxpartner * (1 + nhist) values per atom: maxpartner partner tags
      (as doubles, exact; filled slots first, 0 ends the list), then maxpartner
      blocks of nhist values, block s belonging to tag s.
@@ -24,9 +22,8 @@
    scheme runs instead: all tags are marked unseen, touched ones are marked
    seen, unseen ones are dropped at the end of the step.
 
-   The saved velocities let the setup of a run that continues at the step of
-   the last evaluation (a restart, or run N after run M) evaluate the dashpots
-   with the same velocities, so it reproduces the uninterrupted run.
+   The velocities the dashpots see at the setup of a continued run come from
+   fix ICE/VELOCITIES (fix_ice_velocities.h), shared with the other styles.
 ------------------------------------------------------------------------- */
 
 #ifndef ICEDEM_CONTACT_HISTORY_H
@@ -42,8 +39,8 @@ namespace LAMMPS_NS {
 
 class ContactHistory : protected Pointers {
  public:
-  static constexpr int NSTATE = 8;
-  static constexpr int PENDING_AREA = 7;    // ice/floe ridging: plan area still to convert
+  static constexpr int NSTATE = 1;
+  static constexpr int PENDING_AREA = 0;    // ice/floe ridging: plan area still to convert
 
   ContactHistory(class LAMMPS *, const std::string &style, const std::string &fix_id, int nhist);
   ~ContactHistory() override;
@@ -54,11 +51,8 @@ class ContactHistory : protected Pointers {
   // before the pair loop: prepare the hints of the pair's list; at setup and after a list
   // build, mark every stored contact of the owned atoms unseen (full bookkeeping)
   void begin_step(class NeighList *list);
-  // after the pair loop: with full bookkeeping drop the unseen contacts; when the step
-  // updates the history, save the velocities of this evaluation
-  void end_step(bool update);
-  // save the velocities of this evaluation (end_step does it; for pairs without history)
-  void save_velocities();
+  // after the pair loop: with full bookkeeping drop the unseen contacts
+  void end_step();
 
   // values of i's contact with partner tag, created zeroed if new, marked seen; 'hint' is the
   // slot this list entry found last time. Stops with an error naming the maxpartner keyword
@@ -104,13 +98,6 @@ class ContactHistory : protected Pointers {
   // per-atom state column k of owned atom i (see NSTATE)
   double &state(int i, int k) { return state_store->values[i][k]; }
 
-  // setup of a run: velocities to evaluate with, for owned and ghost atoms. Where the state
-  // store holds velocities saved at this very step (a continued run), they replace the
-  // current ones; returns false when no atom anywhere has any (use atom->v and atom->omega)
-  bool setup_velocities(class Pair *pair, double **&v, double **&omega);
-  int pack_velocities(int n, const int *list, double *buf) const;
-  void unpack_velocities(int n, int first, const double *buf);
-
   // values of i's contact with partner tag, or nullptr (read only, for single())
   const double *find(int i, tagint partner) const;
 
@@ -120,8 +107,6 @@ class ContactHistory : protected Pointers {
  private:
   std::string style, fix_id;
   FixIceStore *store = nullptr, *state_store = nullptr;
-  double **vset = nullptr, **wset = nullptr;
-  int nmax_set = 0;
   short *hint_buf = nullptr;
   bigint *hint_offset = nullptr;
   bigint hint_capacity = 0;

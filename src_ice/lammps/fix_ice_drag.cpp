@@ -4,7 +4,7 @@
 
 #include "fix_ice_drag.h"
 
-#include "fix_ice_store.h"
+#include "fix_ice_velocities.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -104,22 +104,13 @@ FixIceDrag::FixIceDrag(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg)
   extvector = 1;
   global_freq = 1;
   dynamic_group_allow = 1;
-  id_store = std::string("ICE_DRAG_STORE_") + id;
 }
 
-FixIceDrag::~FixIceDrag()
-{
-  // the store was created after this fix, so deleting it here leaves this fix's slot in place
-  if (modify->nfix && modify->get_fix_by_id(id_store)) modify->delete_fix(id_store);
-}
-
-// the store carries the last step's drag and the velocities it came from, so a continued or restarted
-// run re-applies exactly the impulse of the uninterrupted run (see setup())
+// the record of the velocities of the last force evaluation lets a continued or restarted run compute
+// the drag of its first step from the same velocities as the uninterrupted run (see setup())
 void FixIceDrag::post_constructor()
 {
-  if (!modify->get_fix_by_id(id_store))
-    modify->add_fix(fmt::format("{} all ICE/STORE {}", id_store, STORE_WIDTH));
-  store = dynamic_cast<FixIceStore *>(modify->get_fix_by_id(id_store));
+  velocities = FixIceVelocities::use(lmp, STYLE);
 }
 
 int FixIceDrag::setmask()
@@ -149,9 +140,10 @@ void FixIceDrag::init()
   const int flags = (air ? 4 : 0) + (skin ? 2 : 0) + (rotational ? 1 : 0);
   apply = shape.is_column() ? select<true>(flags) : select<false>(flags);
 
-  store = dynamic_cast<FixIceStore *>(modify->get_fix_by_id(id_store));
-  if (!store || store->width() != STORE_WIDTH)
-    error->all(FLERR, "{} {}: its per-atom store {} is missing or has the wrong width", STYLE, id, id_store);
+  velocities = dynamic_cast<FixIceVelocities *>(modify->get_fix_by_id(FixIceVelocities::ID));
+  if (!velocities)
+    error->all(FLERR, "{} {}: its record of velocities (fix {}) was deleted; define the fix again", STYLE, id,
+               FixIceVelocities::ID);
 
   // the implicit update folds in the forces already on each atom, so every force must come first
   int me = -1;
@@ -198,49 +190,22 @@ FixIceDrag::Params FixIceDrag::evaluate() const
   return p;
 }
 
-// setup: the force of this step applies for one half kick only (v_n -> v_n+1/2), unless the store holds
-// the force of this very step from the previous run (run continued, or restart), which is re-applied
+// setup: the force of this step applies for one half kick only (v_n -> v_n+1/2), computed from v_n,
+// unless the run continues the last evaluation (run continued, or restart): then it is computed as that
+// evaluation did, from v_n-1/2 for two half kicks, and so equals the force of the uninterrupted run
 void FixIceDrag::setup(int /*vflag*/)
 {
-  (this->*apply)(0.5 * update->dt, true);
+  (this->*apply)(true);
 }
 
 // post_force: v holds v_n-1/2; the force acts in two half kicks, v_n+1/2 = v_n-1/2 + dt F/m
 void FixIceDrag::post_force(int /*vflag*/)
 {
-  (this->*apply)(update->dt, false);
-}
-
-bool FixIceDrag::stored_matches(int i, double dtf) const
-{
-  const double *s = store->values[i];
-  if (s[STAMP] != static_cast<double>(update->ntimestep + 1)) return false;
-  const double m = atom->rmass[i];
-  auto close = [](double have, double want, double step) {
-    return std::fabs(have - want) <= 1e-10 * (std::fabs(want) + std::fabs(step)) + 1e-300;
-  };
-  for (int k = 0; k < 3; k++) {
-    const double step = dtf / m * (atom->f[i][k] + s[k]);
-    if (!close(atom->v[i][k], s[6 + k] + step, step)) return false;
-  }
-  if (rotational) {
-    const double r2m = atom->radius[i] * atom->radius[i] * m;
-    bool ok = true;
-    for (double inertia : {0.4, 0.5}) {    // sphere or disc integrators (fix nve/sphere [disc])
-      ok = true;
-      for (int k = 0; k < 3; k++) {
-        const double step = dtf / (inertia * r2m) * (atom->torque[i][k] + s[3 + k]);
-        if (!close(atom->omega[i][k], s[9 + k] + step, step)) ok = false;
-      }
-      if (ok) break;
-    }
-    if (!ok) return false;
-  }
-  return true;
+  (this->*apply)(false);
 }
 
 template <bool COLUMN, bool AIR, bool SKIN, bool ROT>
-void FixIceDrag::apply_terms(double dt_kick, bool reuse_stored)
+void FixIceDrag::apply_terms(bool setup)
 {
   const Params p = evaluate();
   double **x = atom->x;
@@ -253,22 +218,22 @@ void FixIceDrag::apply_terms(double dt_kick, bool reuse_stored)
   const int *mask = atom->mask;
   const int nlocal = atom->nlocal;
   const double ftm2v = force->ftm2v;
-  const double dtf_half = 0.5 * update->dt * ftm2v;
   const int ncomp = dimension == 3 ? 3 : 2;    // in-plane velocity components
-  const double stamp = static_cast<double>(update->ntimestep + 1);
 
   total[0] = total[1] = total[2] = 0.0;
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit) || rmass[i] <= 0.0 || (!COLUMN && radius[i] <= 0.0)) continue;
-    double *s = store->values[i];
-    if (reuse_stored && stored_matches(i, dtf_half)) {
-      for (int k = 0; k < 3; k++) {
-        f[i][k] += s[k];
-        total[k] += s[k];
+    // the velocities this force is computed from, and the kick it is computed for
+    const double *vi = v[i];
+    const double *wi = ROT ? omega[i] : nullptr;
+    double dt_kick = update->dt;
+    if (setup) {
+      if (const double *saved = velocities->resumed(i)) {
+        vi = saved;
+        wi = saved + 3;
+      } else {
+        dt_kick = 0.5 * update->dt;
       }
-      if (ROT)
-        for (int k = 0; k < 3; k++) torque[i][k] += s[3 + k];
-      continue;
     }
 
     const double r = radius[i];
@@ -292,7 +257,7 @@ void FixIceDrag::apply_terms(double dt_kick, bool reuse_stored)
     auto add_form = [&](const double *uref, double rho, double coeff, double depth) {
       double du[3] = {0.0, 0.0, 0.0}, n2 = 0.0;
       for (int k = 0; k < ncomp; k++) {
-        du[k] = uref[k] - v[i][k];
+        du[k] = uref[k] - vi[k];
         n2 += du[k] * du[k];
       }
       if (n2 <= 0.0) return;
@@ -312,7 +277,7 @@ void FixIceDrag::apply_terms(double dt_kick, bool reuse_stored)
         // skin drag tau = rho_w Ch |du_h| du_h on the wetted surface, parallel to the water surface
         double n2 = 0.0;
         for (int k = 0; k < ncomp; k++)
-          if (k != axis) n2 += (p.u[k] - v[i][k]) * (p.u[k] - v[i][k]);
+          if (k != axis) n2 += (p.u[k] - vi[k]) * (p.u[k] - vi[k]);
         const double gamma = p.rho * p.ch * wetted() * std::sqrt(n2);
         for (int k = 0; k < ncomp; k++)
           if (k != axis) {
@@ -324,41 +289,30 @@ void FixIceDrag::apply_terms(double dt_kick, bool reuse_stored)
     if (AIR && h < extent && p.cd_a > 0.0 && p.rho_a > 0.0) add_form(p.wind, p.rho_a, p.cd_a, extent - h);
 
     const double dt_over_m = dt_kick * ftm2v / m;
-    for (int k = 0; k < 3; k++) {
-      s[6 + k] = v[i][k];
-      s[k] = 0.0;
-    }
     for (int k = 0; k < ncomp; k++) {
       if (gsum[k] == 0.0) continue;
-      const double fd = icedem::implicit_drag(v[i][k], f[i][k], gsum[k], ssum[k], dt_over_m);
+      const double fd = icedem::implicit_drag(vi[k], f[i][k], gsum[k], ssum[k], dt_over_m);
       f[i][k] += fd;
-      s[k] = fd;
       total[k] += fd;
     }
 
     if (ROT) {
-      for (int k = 0; k < 3; k++) {
-        s[9 + k] = omega[i][k];
-        s[3 + k] = 0.0;
-      }
       if (h > 0.0 && p.cr > 0.0 && r > 0.0) {
         // torque T = -0.5 rho_w Cr S_wet L^3 |omega| omega, lever arm L = r (sphere) or half the column's
         // width; implicit with the integrator's inertia 2/5 m r^2
         const int k0 = dimension == 3 ? 0 : 2;
         double w2 = 0.0;
-        for (int k = k0; k < 3; k++) w2 += omega[i][k] * omega[i][k];
+        for (int k = k0; k < 3; k++) w2 += wi[k] * wi[k];
         const double lever = COLUMN ? icedem::column_lever_arm(dimension, footprint) : r;
         const double gamma = 0.5 * p.rho * p.cr * wetted() * lever * lever * lever * std::sqrt(w2);
         const double dt_over_i = dt_kick * ftm2v / (0.4 * m * r * r);
         if (gamma > 0.0)
           for (int k = k0; k < 3; k++) {
-            const double td = icedem::implicit_drag(omega[i][k], torque[i][k], gamma, 0.0, dt_over_i);
+            const double td = icedem::implicit_drag(wi[k], torque[i][k], gamma, 0.0, dt_over_i);
             torque[i][k] += td;
-            s[3 + k] = td;
           }
       }
     }
-    s[STAMP] = stamp;
   }
   reduced = false;
 }

@@ -21,12 +21,11 @@
 
 namespace LAMMPS_NS {
 
-class FixIceStore;
+class FixIceVelocities;
 
 class FixIceDrag : public Fix {
  public:
   FixIceDrag(class LAMMPS *, int, char **);
-  ~FixIceDrag() override;
   void post_constructor() override;
   int setmask() override;
   void init() override;
@@ -35,10 +34,6 @@ class FixIceDrag : public Fix {
   double compute_vector(int) override;
 
  private:
-  // per-atom store: drag force (3), drag torque (3), v and omega it was computed from (3+3), step+1
-  static constexpr int STORE_WIDTH = 13;
-  static constexpr int STAMP = 12;
-
   struct Params {
     double rho, cd, level, u[3];
     double rho_a, cd_a, wind[3];
@@ -46,11 +41,10 @@ class FixIceDrag : public Fix {
     double height, rho_ice;    // shape column
   };
   Params evaluate() const;
-  template <bool COLUMN, bool AIR, bool SKIN, bool ROT> void apply_terms(double dt_kick, bool reuse_stored);
-  using ApplyFn = void (FixIceDrag::*)(double, bool);
+  template <bool COLUMN, bool AIR, bool SKIN, bool ROT> void apply_terms(bool setup);
+  using ApplyFn = void (FixIceDrag::*)(bool);
   template <bool COLUMN> static ApplyFn select(int flags);
   ApplyFn apply = nullptr;
-  bool stored_matches(int i, double dtf) const;
 
   IceParam rho_w, cd, level, current[3];
   IceParam rho_air, cd_air, wind[3], skin_ch, rot_cr;
@@ -58,8 +52,7 @@ class FixIceDrag : public Fix {
   bool air = false, skin = false, rotational = false;
   int axis = 2;
   int dimension = 3;
-  std::string id_store;
-  FixIceStore *store = nullptr;
+  FixIceVelocities *velocities = nullptr;    // the velocities of the last evaluation (setup)
   double total[3] = {0.0, 0.0, 0.0};
   double total_all[3] = {0.0, 0.0, 0.0};
   bool reduced = false;

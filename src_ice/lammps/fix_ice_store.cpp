@@ -17,7 +17,16 @@ FixIceStore::FixIceStore(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg
   if (narg != 4) error->all(FLERR, "Illegal fix ICE/STORE command: expected 'fix ID group ICE/STORE width'");
   nvalues = utils::inumeric(FLERR, arg[3], false, lmp);
   if (nvalues <= 0) error->all(FLERR, "Fix ICE/STORE width must be positive, got {}", nvalues);
+  setup_store();
+}
 
+FixIceStore::FixIceStore(LAMMPS *lmp, int narg, char **arg, int width) : Fix(lmp, narg, arg), nvalues(width)
+{
+  setup_store();
+}
+
+void FixIceStore::setup_store()
+{
   restart_peratom = 1;
   maxexchange = nvalues;
   peratom_flag = 1;    // dumpable as f_ID[k], readable from Python, for checks and debugging

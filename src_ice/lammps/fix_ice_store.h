@@ -6,7 +6,8 @@
      fix ID group ICE/STORE width
 
    It holds the reference state of ice/beam bonds and the contact history
-   of ice/contact and ice/floe. New atoms start with all zeros.
+   of ice/contact and ice/floe, and is the base of fix ICE/VELOCITIES.
+   New atoms start with all zeros.
 ------------------------------------------------------------------------- */
 
 #ifndef ICEDEM_FIX_ICE_STORE_H
@@ -36,8 +37,13 @@ class FixIceStore : public Fix {
   int width() const { return nvalues; }
   double **values = nullptr;    // values[i][0..width-1] for every local atom i
 
+ protected:
+  // for stores of a fixed layout: 'fix ID group STYLE' with the width given by the subclass
+  FixIceStore(class LAMMPS *, int, char **, int width);
+
  private:
   int nvalues = 0;
+  void setup_store();
 };
 
 }    // namespace LAMMPS_NS

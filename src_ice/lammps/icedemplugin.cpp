@@ -15,6 +15,7 @@
 #include "compute_ice_timestep.h"
 #include "fix_ice_beam_breaks.h"
 #include "fix_ice_store.h"
+#include "fix_ice_velocities.h"
 #include "pair_ice_contact.h"
 #include "pair_ice_floe.h"
 
@@ -72,6 +73,7 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
 {
   const Registrar reg{reinterpret_cast<lammpsplugin_regfunc>(regfunc), lmp, handle};
   reg.with_args<FixIceStore>("fix", "ICE/STORE", "internal per-atom store of IceDEM bond and contact state");
+  reg.with_args<FixIceVelocities>("fix", "ICE/VELOCITIES", "internal record of the velocities of the last force evaluation");
   reg.with_args<FixIceBuoyancy>("fix", "ice/buoyancy", "Archimedes force on partly submerged ice particles");
   reg.with_args<FixIceDrag>("fix", "ice/drag", "implicit quadratic water and air drag on ice particles");
   reg.with_lmp<BondIceBeam>("bond", "ice/beam", "breakable co-rotational beam bond between bpm/sphere particles");

@@ -8,6 +8,7 @@
 #include "contact_history.h"
 #include "core/contact.h"
 #include "core/timestep.h"
+#include "fix_ice_velocities.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -37,7 +38,6 @@ PairIceContact::PairIceContact(LAMMPS *lmp) : Pair(lmp), style_name("ice/contact
   nextra = 3;    // contacts, plastic contacts, sliding contacts
   pvector = new double[nextra];
   for (int k = 0; k < nextra; k++) pvector[k] = 0.0;
-  comm_forward = 6;    // setup velocities (contact_history.h)
   single_extra = 6;    // fn, |ft|, overlap, plastic offset, plastic flag, sliding flag
   svector = new double[single_extra];
   history = new ContactHistory(lmp, style_name, "ICE_CONTACT_HISTORY", H_NHIST);
@@ -260,6 +260,7 @@ void PairIceContact::check_common(int need_dimension)
   delete[] mloc;
 
   neighbor->add_request(this, NeighConst::REQ_SIZE);
+  velocities = FixIceVelocities::use(lmp, fmt::format("Pair style {}", s).c_str());
 }
 
 void PairIceContact::init_style()
@@ -371,16 +372,13 @@ bool PairIceContact::bonded(int i, int j, const int *num_bond, int *const *bond_
   return false;
 }
 
-// the dashpots see atom->v and atom->omega, except at the setup of a run that continues at the
-// step of the last evaluation, where the saved (half-step) velocities of that evaluation are used
+// the dashpots see atom->v and atom->omega, except at the setup of a run that continues the last
+// evaluation, where they see the velocities of that evaluation (fix_ice_velocities.h)
 void PairIceContact::prepare_velocities()
 {
   vel = atom->v;
   omg = atom->omega;
-  if (update->setupflag) {
-    comm_mode = COMM_VELOCITIES;
-    history->setup_velocities(this, vel, omg);
-  }
+  if (update->setupflag) velocities->setup_velocities(vel, omg);
 }
 
 void PairIceContact::compute(int eflag, int vflag)
@@ -388,17 +386,6 @@ void PairIceContact::compute(int eflag, int vflag)
   ev_init(eflag, vflag);
   prepare_velocities();
   (this->*evalfn)();
-  if (!update->setupflag && !history_active) history->save_velocities();
-}
-
-int PairIceContact::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/, int * /*pbc*/)
-{
-  return history->pack_velocities(n, list, buf);
-}
-
-void PairIceContact::unpack_forward_comm(int n, int first, double *buf)
-{
-  history->unpack_velocities(n, first, buf);
 }
 
 template <int FRICTION, int PLASTIC, int ROLLING, int BONDS> void PairIceContact::eval()
@@ -570,7 +557,7 @@ template <int FRICTION, int PLASTIC, int ROLLING, int BONDS> void PairIceContact
       if (evflag) ev_tally_xyz(i, j, nlocal, 0, energy_n + energy_t, 0.0, fvec.x, fvec.y, fvec.z, d.x, d.y, d.z);
     }
   }
-  if (HISTORY) history->end_step(update_history);
+  if (HISTORY) history->end_step();
   pvector[0] = ncontact;
   pvector[1] = nplastic;
   pvector[2] = nsliding;

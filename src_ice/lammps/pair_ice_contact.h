@@ -42,8 +42,6 @@ class PairIceContact : public Pair {
   void write_data(FILE *) override;
   void write_data_all(FILE *) override;
   void *extract(const char *, int &) override;
-  int pack_forward_comm(int, int *, double *, int, int *) override;
-  void unpack_forward_comm(int, int, double *) override;
   double memory_usage() override;
 
   // per type pair, the coefficients the inner loop reads (one cache line)
@@ -74,9 +72,8 @@ class PairIceContact : public Pair {
   double *maxrad = nullptr;
 
   ContactHistory *history = nullptr;
+  class FixIceVelocities *velocities = nullptr;  // the velocities of the last evaluation
   double **vel = nullptr, **omg = nullptr;  // velocities the dashpots see (atom->v, or saved ones at setup)
-  enum { COMM_VELOCITIES = 0, COMM_FLOE = 1 };
-  int comm_mode = COMM_VELOCITIES;
   void prepare_velocities();
   int bonds_active = 0;     // a bonded system: special-weight and bond checks run per pair
   int skip_bonded = 0;      // bonded pairs are in the list: skip those joined by an intact bond

@@ -30,6 +30,7 @@ PairIceFloe::PairIceFloe(LAMMPS *lmp) : PairIceContact(lmp)
   strength_symbol = "K_Ic";
   delete history;
   history = new ContactHistory(lmp, style_name, "ICE_FLOE_HISTORY", F_NHIST);
+  comm_forward = 2;    // thickness, and radius when ridging
 }
 
 PairIceFloe::~PairIceFloe()
@@ -136,9 +137,8 @@ double PairIceFloe::stiffness_bound(int i, int j)
   return std::min(maxthick[i], maxthick[j]);
 }
 
-int PairIceFloe::pack_forward_comm(int n, int *list, double *buf, int pbc_flag, int *pbc)
+int PairIceFloe::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/, int * /*pbc*/)
 {
-  if (comm_mode == COMM_VELOCITIES) return PairIceContact::pack_forward_comm(n, list, buf, pbc_flag, pbc);
   int m = 0;
   for (int k = 0; k < n; k++) {
     buf[m++] = thickness[list[k]];
@@ -149,10 +149,6 @@ int PairIceFloe::pack_forward_comm(int n, int *list, double *buf, int pbc_flag, 
 
 void PairIceFloe::unpack_forward_comm(int n, int first, double *buf)
 {
-  if (comm_mode == COMM_VELOCITIES) {
-    PairIceContact::unpack_forward_comm(n, first, buf);
-    return;
-  }
   int m = 0;
   for (int i = first; i < first + n; i++) {
     thickness[i] = buf[m++];
@@ -175,10 +171,7 @@ void PairIceFloe::compute(int eflag, int vflag)
       }
     }
   }
-  if (comm_each_step) {
-    comm_mode = COMM_FLOE;
-    comm->forward_comm(this, ridging ? 2 : 1);
-  }
+  if (comm_each_step) comm->forward_comm(this, ridging ? 2 : 1);
   prepare_velocities();
   if (ridging && atom->nmax > nmax_ridge) {
     nmax_ridge = atom->nmax;
@@ -376,7 +369,7 @@ template <int FRICTION, int RIDGE, int HEAL, int BONDS> void PairIceFloe::eval_f
       }
     }
   }
-  history->end_step(update_history);
+  history->end_step();
 
   // volume-conserving ridging: the plan area each owned floe lost this step is applied at the
   // start of the next step (so that this step's forces, and a restart's setup, see one geometry)

@@ -105,16 +105,15 @@ def test_same_result_on_1_2_4_ranks(run_mpi, sheet_dir):
 
 
 def test_restart_in_the_middle_of_breaking(run_mpi, sheet_dir):
-    """240 steps, write_restart, then 760 more from the restart file on 2 ranks, reproduce a run
-    of 240 + 760 steps without the restart to 1e-10 relative, with the same broken bonds.
-    Breaking is under way at step 240 and continues after it.
+    """240 steps, write_restart, then 760 more from the restart file on 2 ranks, reproduce both a
+    run of 240 + 760 steps without the restart and one uninterrupted run of 1000 steps to 1e-10
+    relative (round-off of another decomposition), with the same broken bonds. Breaking is under
+    way at step 240 and continues after it.
 
-    Against one uninterrupted run of 1000 steps the agreement is ~1e-6 (measured 1.1e-6; checked
-    to 1e-5), not round-off, while the broken bonds are the same: every
-    'run' starts by recomputing forces, and the damping forces then see the full-step velocity
-    v(t) where the running integrator had used v(t - dt/2) (velocity Verlet in LAMMPS), a
-    difference of order zeta*omega*dt in one step's damping force. That is a property of any
-    run boundary, restart or not, and the same for every velocity-dependent LAMMPS force.
+    Every 'run' starts by recomputing the forces of its first step; the damping forces then see
+    the velocities of the last evaluation (the half step, fix ICE/VELOCITIES), as the running
+    integrator did. With the full-step velocity instead the restart departed from the
+    uninterrupted run by ~1e-6 of the displacement.
     """
     d, s = sheet_dir
     data = f"read_data {d / 'sheet.data'}"
@@ -133,7 +132,7 @@ def test_restart_in_the_middle_of_breaking(run_mpi, sheet_dir):
     print(f"restart vs split run: {np.abs(a[:, 1:] - b[:, 1:]).max() / disp:.2e}; "
           f"vs uninterrupted: {np.abs(c[:, 1:] - b[:, 1:]).max() / disp:.2e}")
     assert np.abs(a[:, 1:] - b[:, 1:]).max() / disp < 1e-10
-    assert np.abs(c[:, 1:] - b[:, 1:]).max() / disp < 1e-5
+    assert np.abs(c[:, 1:] - b[:, 1:]).max() / disp < 1e-10
     n_total = _nbroken(split)
     assert 0 < n_half < n_total, "breaking must be under way at the restart and go on after it"
     assert _nbroken(second) == n_total == _nbroken(straight)

@@ -253,14 +253,15 @@ run 0
 
 
 def test_velocity_reset_between_runs_is_not_overridden(lmp):
-    """The stored impulse is re-applied only when v is what its half kick predicts: after a
-    `velocity` command the next run starts from a fresh drag (here zero: the particle is at rest)."""
+    """A continued run computes the drag of its first step from the saved velocities of the last
+    evaluation only while v is what that run ended with: after a `velocity` command the next run
+    starts from a fresh drag (here zero: the particle is at rest)."""
     lmp.commands_string(submerged_scene(3, 0.5, 900.0, "1000 1.0 1000", (2.0, 0.0, 0.0)) + """
 timestep 0.01
 run 100
 """)
     assert lmp.numpy.extract_fix("d", 0, 1, 0) < -1.0    # coasting: drag against +x
-    lmp.command("run 0 post no")                          # continued: the stored force comes back
+    lmp.command("run 0 post no")                          # continued: the drag of the last evaluation again
     assert lmp.numpy.extract_fix("d", 0, 1, 0) < -1.0
     lmp.command("velocity all set 0 0 0")
     lmp.command("run 0 post no")
@@ -269,8 +270,8 @@ run 100
 
 
 def test_group_and_unfix(lmp):
-    """Only the fix group feels drag; unfix removes the fix and its per-atom store, and a new fix
-    with the same ID starts clean."""
+    """Only the fix group feels drag; unfix removes the fix, and a new fix with the same ID acts on
+    its own group."""
     lmp.commands_string(fu.box(3) + fu.add_particle(3, 1, (-5, 0, 0), 0.5, 900.0)
                         + fu.add_particle(3, 2, (5, 0, 0), 0.5, 900.0) + """
 velocity all set 1 0 0 units box
@@ -282,9 +283,8 @@ run 50
 """)
     v = fu.atoms(lmp, "v")
     assert v[0, 0] < 1.0 and v[1, 0] == 1.0
-    assert lmp.has_id("fix", "ICE_DRAG_STORE_d")
     lmp.command("unfix d")
-    assert not lmp.has_id("fix", "ICE_DRAG_STORE_d")
+    assert not lmp.has_id("fix", "d")
     lmp.commands_string("fix d all ice/drag 1000 1.0 1000\nrun 10")
     v2 = fu.atoms(lmp, "v")
     assert v2[1, 0] < 1.0 and v2[0, 0] < v[0, 0]

@@ -4,7 +4,8 @@ Twelve particles of several sizes on a grid that spans the box, dropped into a c
 with skin and rotational drag, drift across periodic boundaries and so across rank domains. Every
 force is per atom, so the trajectories must agree to round-off: 1e-10 relative is asserted, and in
 practice they agree bit for bit. A restart written mid-run and read back must reproduce the
-uninterrupted run: fix ice/drag keeps its last impulse in its per-atom store for that.
+uninterrupted run: the velocities of the last force evaluation, kept per atom by the internal
+fix ICE/VELOCITIES, let fix ice/drag compute the first step's force as the uninterrupted run did.
 """
 
 import numpy as np
@@ -112,7 +113,7 @@ def max_rel_dev(a, b):
 @pytest.mark.parametrize("dim,ranks,restart_ranks", [(3, (2, 4), 2), (2, (4,), 2)])
 def test_ranks_and_restart_reproduce_the_serial_run(run_mpi, dim, ranks, restart_ranks):
     """np=1 is the reference for: np=2 and 4; run 500 + run 500; restart written at step 500 on
-    one rank and read back on `restart_ranks` (so the drag store is redistributed too)."""
+    one rank and read back on `restart_ranks` (so the saved velocities are redistributed too)."""
     ref = run_mpi(scene(dim), 1, name=f"d{dim}")
     base = final_state(ref)
     assert np.ptp(base[:, 1]) > 10.0    # particles really are spread over the box
@@ -139,9 +140,19 @@ def test_ranks_and_restart_reproduce_the_serial_run(run_mpi, dim, ranks, restart
     assert np.allclose([list(r.values()) for r in second.thermo()], tail, rtol=1e-10, atol=1e-8)
 
     if dim == 3:
-        # control: a drag fix with another ID after the restart finds no store, recomputes the
-        # first half kick from v_n and so departs from the uninterrupted run; the test can tell
-        other_id = run_mpi(scene(dim, "second", restart, drag_id="d2"), 1, name="rs3c")
-        dev_other = max_rel_dev(final_state(other_id), base)
-        print(f"control, drag fix renamed after restart: {dev_other:.3e}")
-        assert dev_other > 1e-9
+        # control: the same restart with the record of the last evaluation's velocities wiped
+        # recomputes the first half kick from v_n and so departs from the uninterrupted run: the
+        # test can tell
+        from icedem import env
+        head, tail = scene(dim, "second", restart).split(f"run {NSTEPS // 2}\n")
+        lmp = env.lammps()
+        lmp.commands_string(head)
+        lmp.numpy.extract_fix("ICE_VELOCITIES", 1, 2)[:, :] = 0.0
+        lmp.commands_string(f"run {NSTEPS // 2}\n" + tail.replace("final.dump", str(first.workdir / "wiped.dump")))
+        lmp.close()
+        wiped = first.workdir / "wiped.dump"
+        lines = wiped.read_text().splitlines()
+        start = lines.index(next(l for l in lines if l.startswith("ITEM: ATOMS"))) + 1
+        dev_wiped = max_rel_dev(np.array([[float(v) for v in l.split()] for l in lines[start:]]), base)
+        print(f"control, saved velocities wiped after restart: {dev_wiped:.3e}")
+        assert dev_wiped > 1e-9

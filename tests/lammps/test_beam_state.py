@@ -1,0 +1,109 @@
+"""ice/beam state across run boundaries and restarts, its integrator check and its listeners.
+
+Chains of 1 m spheres from beam_util (E = 1 GPa, circle section R = 0.5 m unless stated).
+"""
+
+import numpy as np
+import pytest
+
+from beam_util import atoms_by_id, chain_deck
+from conftest import lammps_error
+
+N = 8
+# Energy at every 1000th step in every run compared here: the bond loop that also computes the
+# energy is another instantiation, which the AVX2+FMA build may round differently in the last
+# bit, so the runs compared must evaluate energies at the same steps.
+THERMO = "thermo 1000\nthermo_style custom step ebond ke\n"
+
+
+def _excite(n=N, dim=3):
+    """Deterministic, non-trivial velocities and spins of every particle (all modes excited)."""
+    lines = []
+    for k in range(1, n + 1):
+        if dim == 3:
+            lines.append(f"set atom {k} vx {0.01 * (k % 3)} vy {0.02 * ((k * 7) % 5 - 2)} "
+                         f"vz {0.015 * ((k * 3) % 4 - 1.5)}")
+            lines.append(f"set atom {k} omega {0.03 * (k % 2)} {-0.02 * (k % 3)} {0.05 * ((k % 4) - 1.5)}")
+        else:
+            lines.append(f"set atom {k} vx {0.01 * (k % 3)} vy {0.02 * ((k * 7) % 5 - 2)} vz 0")
+            lines.append(f"set atom {k} omega 0 0 {0.05 * ((k % 4) - 1.5)}")
+    return "\n".join(lines) + "\n"
+
+
+def _damped_chain(dim, zeta=0.3):
+    return (chain_deck(N, dim, style_args="break no", coeff=f"1e12 1e12 {zeta}") + _excite(N, dim)
+            + "timestep 2e-5\n" + THERMO)
+
+
+def _state(lmp):
+    return np.hstack([atoms_by_id(lmp, "x"), atoms_by_id(lmp, "v"), atoms_by_id(lmp, "omega"),
+                      atoms_by_id(lmp, "quat")])
+
+
+def _ebond(lmp):
+    lmp.command("run 0 post no")
+    return lmp.get_thermo("ebond")
+
+
+# ---- continued runs and restarts ---------------------------------------------------------------
+
+@pytest.mark.parametrize("dim", [3, 2])
+def test_continued_run_and_restart_equal_the_uninterrupted_run(make_lmp, tmp_path, dim):
+    """A damped chain (zeta = 0.3): run 1000 + run 1000, and run 1000 + restart + run 1000,
+    end bit for bit where run 2000 ends (positions, velocities, spins, orientations and the
+    bond energy). The damping force of the first step of a run must see the velocities of the
+    last evaluation (v at the half step), as the uninterrupted integrator did; with the
+    full-step velocity the bond energy differs in the 6th digit. Single rank, same atom order:
+    the same arithmetic, so nothing but bit-identity is expected."""
+    straight = make_lmp()
+    straight.commands_string(_damped_chain(dim) + "run 2000\n")
+    ref, e_ref = _state(straight), _ebond(straight)
+    assert e_ref > 0.0
+
+    split = make_lmp()
+    split.commands_string(_damped_chain(dim) + "run 1000\nrun 1000\n")
+    got, e_got = _state(split), _ebond(split)
+
+    restart = tmp_path / "chain.restart"
+    first = make_lmp()
+    first.commands_string(_damped_chain(dim) + f"run 1000\nwrite_restart {restart}\n")
+    second = make_lmp()
+    second.commands_string(f"read_restart {restart}\ncomm_modify vel yes\n"
+                           f"fix integrate all nve/bpm/sphere{' disc' if dim == 2 else ''}\n"
+                           + ("fix plane all enforce2d\n" if dim == 2 else "")
+                           + "timestep 2e-5\n" + THERMO + "run 1000\n")
+    res, e_res = _state(second), _ebond(second)
+    print(f"dim={dim}: split run vs straight: {np.abs(got - ref).max():.3e}, ebond {e_got / e_ref - 1:.3e}; "
+          f"restart vs straight: {np.abs(res - ref).max():.3e}, ebond {e_res / e_ref - 1:.3e}")
+    assert np.array_equal(got, ref)
+    assert e_got == e_ref
+    assert np.array_equal(res, ref)
+    assert e_res == e_ref
+
+
+def test_undamped_chain_was_already_continuous(make_lmp):
+    """Control: at zeta = 0 no force depends on velocity, so run 1000 + 1000 equals run 2000 with
+    or without saved velocities; the damped case above is the one that tests the mechanism."""
+    a, b = make_lmp(), make_lmp()
+    a.commands_string(_damped_chain(3, zeta=0.0) + "run 2000\n")
+    b.commands_string(_damped_chain(3, zeta=0.0) + "run 1000\nrun 1000\n")
+    assert np.array_equal(_state(a), _state(b))
+
+
+def test_velocity_change_between_runs_is_used(make_lmp):
+    """After the velocities are changed between two runs (here: set to rest), the first damping
+    force sees the new ones, not the saved half-step ones, which no longer belong to this state:
+    at rest it is zero, and the setup force equals that of the same state with zeta = 0."""
+    rest = "velocity all set 0 0 0\nset group all omega 0 0 0\n"
+    a = make_lmp()
+    a.commands_string(_damped_chain(3) + "run 500\n" + rest + "run 0 post no\n")
+    b = make_lmp()
+    b.commands_string(_damped_chain(3) + "run 500\n" + rest
+                      + "bond_coeff 1 1e9 0.3 1e12 1e12 0.0\nrun 0 post no\n")
+    fa, fb = atoms_by_id(a, "f"), atoms_by_id(b, "f")
+    ta, tb = atoms_by_id(a, "torque"), atoms_by_id(b, "torque")
+    print(f"force at rest, damped vs undamped: {np.abs(fa - fb).max():.3e} of {np.abs(fb).max():.3e}")
+    assert np.abs(fb).max() > 0.0
+    assert np.allclose(fa, fb, rtol=1e-13, atol=1e-13 * np.abs(fb).max())
+    assert np.allclose(ta, tb, rtol=1e-13, atol=1e-13 * np.abs(tb).max())
+
