@@ -908,6 +908,7 @@ double BondIceBeam::equilibrium_distance(int /*type*/)
 
 void BondIceBeam::write_restart(FILE *fp)
 {
+  write_restart_settings(fp);
   const int np1 = atom->nbondtypes + 1;
   fwrite(&E[1], sizeof(double), np1 - 1, fp);
   fwrite(&nu[1], sizeof(double), np1 - 1, fp);
@@ -921,6 +922,7 @@ void BondIceBeam::write_restart(FILE *fp)
 
 void BondIceBeam::read_restart(FILE *fp)
 {
+  read_restart_settings(fp);
   allocate();
   const int nt = atom->nbondtypes;
   if (comm->me == 0) {

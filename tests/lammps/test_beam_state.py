@@ -107,3 +107,75 @@ def test_velocity_change_between_runs_is_used(make_lmp):
     assert np.allclose(fa, fb, rtol=1e-13, atol=1e-13 * np.abs(fb).max())
     assert np.allclose(ta, tb, rtol=1e-13, atol=1e-13 * np.abs(tb).max())
 
+
+# ---- settings survive a restart without re-issuing bond_style ------------------------------------
+
+CANTILEVER = """
+group root id 1
+group tip id {n}
+fix clamp root freeze
+fix load tip addforce 0 {p} {p}
+timestep 2e-5
+thermo 100
+thermo_style custom step ebond ke
+"""
+SETTINGS = "break no timoshenko yes up 0 1 0 inertia disc simd no"
+NC = 6
+
+
+def _cantilever_body(n=NC):
+    # a tip load whose root stress is many times the strength: with 'break yes' the chain breaks
+    return CANTILEVER.format(n=n, p=2e5)
+
+
+def _cantilever(style_args, restart_file=None):
+    deck = chain_deck(NC, 3, style_args=style_args, coeff="1e5 1e5 0.2 section rect 0.6 1.0")
+    if restart_file:
+        return deck + f"write_restart {restart_file}\n"
+    return deck + _cantilever_body()
+
+
+def test_restart_keeps_bond_style_keywords(make_lmp, tmp_path):
+    """bond_style ice/beam break no timoshenko yes up 0 1 0 inertia disc simd no, written to a
+    restart file before the first run and read back without re-issuing bond_style, runs a loaded
+    rectangular cantilever exactly as the same deck without the restart. Each keyword alone at
+    its default changes that run by far more than round-off (break: the bonds break; timoshenko:
+    the shear flexibility; up: which axis of the 0.6 x 1.0 section bends; inertia: the rotational
+    damping), and simd no shows in the loop the log reports."""
+    straight = make_lmp()
+    straight.commands_string(_cantilever(SETTINGS) + "run 300\n")
+    ref = _state(straight)
+
+    restart = tmp_path / "cantilever.restart"
+    make_lmp().commands_string(_cantilever(SETTINGS, restart))
+    log = tmp_path / "log.restarted"
+    again = make_lmp("-log", str(log))
+    again.commands_string(f"read_restart {restart}\ncomm_modify vel yes\nfix integrate all nve/bpm/sphere\n"
+                          + _cantilever_body() + "run 300\n")
+    got = _state(again)
+    print(f"restart vs straight: {np.abs(got - ref).max():.3e}")
+    assert np.array_equal(got, ref)
+    assert "3D loop, break no, damping on, baseline build" in log.read_text()
+
+    for key, default in [("break no", "break yes"), ("timoshenko yes", "timoshenko no"),
+                         ("up 0 1 0", "up 0 0 1"), ("inertia disc", "inertia sphere")]:
+        other = make_lmp()
+        other.commands_string(_cantilever(SETTINGS.replace(key, default)) + "run 300\n")
+        dev = np.abs(_state(other) - ref).max()
+        print(f"{default} instead of {key}: state differs by {dev:.3e}")
+        assert dev > 1e-9, key
+
+
+def test_restart_keeps_dtcheck_no(make_lmp, tmp_path):
+    """'dtcheck no' comes back from the restart file: a step above the critical one runs (one
+    step, before anything can grow), where the default 'dtcheck yes' stops the run."""
+    restart = {}
+    for flag in ("yes", "no"):
+        restart[flag] = tmp_path / f"dt-{flag}.restart"
+        make_lmp().commands_string(chain_deck(3, 3, style_args=f"break no dtcheck {flag}")
+                                   + f"write_restart {restart[flag]}\n")
+    body = "comm_modify vel yes\nfix integrate all nve/bpm/sphere\ntimestep 1.0\nrun 1\n"
+    make_lmp().commands_string(f"read_restart {restart['no']}\n" + body)
+    msg = lammps_error(make_lmp(), f"read_restart {restart['yes']}\n" + body)
+    assert "exceeds the critical time step" in msg
+
