@@ -310,6 +310,9 @@ template <int FRICTION, int RIDGE, int HEAL, int BONDS> void PairIceFloe::eval_f
         double fcap = fslip;
         double phi = 0.0;
         if (HEAL) {
+          // the clock advances before it is read, so the history holds the time this step used
+          // and the setup of a continued run, which re-evaluates this step, reads the same
+          if (update_history) tfail += dt;
           phi = icedem::heal_fraction(tfail, tau);
           fcap = icedem::floe_post_failure_cap(phi, fslip, ffail);
         }
@@ -325,10 +328,7 @@ template <int FRICTION, int RIDGE, int HEAL, int BONDS> void PairIceFloe::eval_f
           }
           area_prev = area;
         }
-        if (HEAL && update_history) {
-          tfail += dt;
-          if (phi >= 1.0) failed = 0;    // healed: intact again, elastic from the current offset
-        }
+        if (HEAL && update_history && phi >= 1.0) failed = 0;    // healed: intact again, elastic from the current offset
       }
 
       if (update_history) {
