@@ -25,8 +25,10 @@
 #include "update.h"
 
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 #include <string>
+#include <vector>
 
 using namespace LAMMPS_NS;
 using icedem::Quat;
@@ -35,6 +37,19 @@ using icedem::Vec3;
 namespace {
 constexpr const char *STORE_ID = "ICE_BEAM_STATE";
 constexpr double NO_BONDS_DT = 1.0e300;    // critical step reported when no bond is intact
+
+// fix styles of this host that integrate the particles' orientations (atom->quat) along with
+// their positions; any other time integrator leaves a bonded particle's frame fixed
+constexpr const char *ORIENTATION_INTEGRATORS[] = {"nve/bpm/sphere"};
+// fix styles that prescribe the motion (the user's to choose, as for a clamp): not integrators
+constexpr const char *PRESCRIBED_MOTION[] = {"move"};
+
+template <std::size_t N> bool style_in(const char *style, const char *const (&names)[N])
+{
+  for (const char *name : names)
+    if (utils::strmatch(style, fmt::format("^{}", name))) return true;
+  return false;
+}
 
 icedem::BeamStiffness stiffness_of(const double *s)
 {
@@ -310,11 +325,70 @@ void BondIceBeam::init_style()
   for (auto *f : modify->get_fix_by_style("^ice/beam/breaks$"))
     if (!breaks) breaks = dynamic_cast<FixIceBeamBreaks *>(f);
   velocities = damp_flag ? FixIceVelocities::use(lmp, "Bond style ice/beam") : nullptr;
+  if (update->whichflag == 1) check_orientation_integration();
 
   nslot = -1;    // remap the bond list at the first compute
   need_check = true;
   refresh_constants = true;
   select_kernel();
+}
+
+/* ----------------------------------------------------------------------
+   a run must turn the frames of the bonded particles it moves: every particle
+   with an intact bond (and each bond partner held on this rank) that a time
+   integrator moves must be in the group of an orientation integrator.
+   Particles no integrator moves (clamps) or whose motion a fix prescribes
+   keep their frame as their motion has it.
+------------------------------------------------------------------------- */
+
+void BondIceBeam::check_orientation_integration()
+{
+  const auto &fixes = modify->get_fix_list();
+  const int nfix = static_cast<int>(fixes.size());
+  int moved = 0, turned = 0;
+  auto integrator = [](const Fix *f) { return f->time_integrate && !style_in(f->style, PRESCRIBED_MOTION); };
+  for (const Fix *f : fixes) {
+    if (!integrator(f)) continue;
+    moved |= f->groupbit;
+    if (style_in(f->style, ORIENTATION_INTEGRATORS)) turned |= f->groupbit;
+  }
+  const int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  const tagint *tag = atom->tag;
+  std::vector<int> culprit(nfix > 0 ? nfix : 1, 0);    // fixes that move such a particle
+  bigint nbad = 0;
+  tagint first = 0;
+  auto check = [&](int i) {
+    if (!(mask[i] & moved) || (mask[i] & turned)) return;
+    nbad++;
+    if (first == 0 || tag[i] < first) first = tag[i];
+    for (int k = 0; k < nfix; k++)
+      if (integrator(fixes[k]) && (mask[i] & fixes[k]->groupbit)) culprit[k] = 1;
+  };
+  for (int i = 0; i < nlocal; i++)
+    for (int m = 0; m < atom->num_bond[i]; m++) {
+      if (atom->bond_type[i][m] <= 0) continue;
+      check(i);
+      const int j = atom->map(atom->bond_atom[i][m]);
+      if (j >= 0 && j < nlocal) check(j);
+    }
+  bigint nbad_all = 0;
+  MPI_Allreduce(&nbad, &nbad_all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (nbad_all == 0) return;
+  tagint first_all = 0;
+  const tagint mine = first > 0 ? first : MAXTAGINT;
+  MPI_Allreduce(&mine, &first_all, 1, MPI_LMP_TAGINT, MPI_MIN, world);
+  std::vector<int> culprit_all(culprit.size(), 0);
+  MPI_Allreduce(culprit.data(), culprit_all.data(), static_cast<int>(culprit.size()), MPI_INT, MPI_MAX, world);
+  std::string names;
+  for (int k = 0; k < nfix; k++)
+    if (culprit_all[k]) names += fmt::format("{}fix {} ({})", names.empty() ? "" : ", ", fixes[k]->id, fixes[k]->style);
+  std::string wanted;
+  for (const char *name : ORIENTATION_INTEGRATORS) wanted += fmt::format("{}fix {}", wanted.empty() ? "" : " or ", name);
+  error->all(FLERR,
+             "Bond style ice/beam: {} bonded particle(s) (e.g. atom {}) are moved by {}, which leaves their "
+             "orientation unchanged, so their bonds would resist no rotation; integrate them with {}",
+             nbad_all, first_all, names, wanted);
 }
 
 /* ----------------------------------------------------------------------

@@ -97,6 +97,7 @@ class BondIceBeam : public Bond {
   bigint nreset = 0;    // slots found holding another bond's state (reported once per run)
 
   void allocate();
+  void check_orientation_integration();
   void map_slots();
   void set_reference(int n);
   void write_state(int n, const double *s);

@@ -108,6 +108,44 @@ def test_velocity_change_between_runs_is_used(make_lmp):
     assert np.allclose(ta, tb, rtol=1e-13, atol=1e-13 * np.abs(tb).max())
 
 
+# ---- the integrator must turn the bonded particles ---------------------------------------------
+
+def _spun(integrate):
+    """A 3-particle chain whose middle particle spins at 5 rad/s about the chain's normal."""
+    return (chain_deck(3, 3, style_args="break no", coeff="1e12 1e12 0.0")
+            .replace("fix integrate all nve/bpm/sphere\n", integrate)
+            + "set atom 2 omega 0 0 5\ntimestep 1e-5\n")
+
+
+@pytest.mark.parametrize("integrate,culprit", [
+    ("fix integrate all nve/sphere\n", "fix integrate (nve/sphere)"),
+    ("fix integrate all nve\n", "fix integrate (nve)"),
+    ("group a id 1 2\ngroup b id 3\nfix ta a nve/bpm/sphere\nfix tb b nve/sphere\n", "fix tb (nve/sphere)"),
+])
+def test_integrator_that_leaves_orientations_fixed_is_refused(lmp, integrate, culprit):
+    """Under nve/sphere or nve the orientations never change, so a spun particle would keep
+    spinning with zero bond energy: the run must stop at init, naming the fix and the remedy."""
+    msg = lammps_error(lmp, _spun(integrate) + "run 10\n")
+    assert "Bond style ice/beam" in msg and culprit in msg and "fix nve/bpm/sphere" in msg, msg
+
+
+def test_spun_particle_loads_its_bonds_under_nve_bpm_sphere(lmp):
+    """The behaviour the check protects: with nve/bpm/sphere the spun particle twists its bonds
+    (bending energy), and a clamped particle outside every integrator is allowed (it keeps its
+    position and its frame)."""
+    lmp.commands_string(_spun("group free id 2 3\nfix integrate free nve/bpm/sphere\n") + "run 100\n")
+    assert lmp.get_thermo("ebond") > 1.0
+
+
+def test_prescribed_motion_is_not_an_integrator(lmp):
+    """fix move prescribes a particle's motion (and frame): it is allowed next to
+    nve/bpm/sphere, and a run with no integrator at all (nothing moves) is allowed too."""
+    lmp.commands_string(_spun("group root id 1\ngroup free id 2 3\nfix push root move linear 0 0 0.1\n"
+                              "fix integrate free nve/bpm/sphere\n") + "run 10\n")
+    assert lmp.get_thermo("ebond") > 0.0
+    lmp.commands_string("unfix push\nunfix integrate\nrun 10\n")
+
+
 # ---- settings survive a restart without re-issuing bond_style ------------------------------------
 
 CANTILEVER = """
