@@ -321,9 +321,9 @@ void BondIceBeam::init_style()
     error->all(FLERR, "Bond style ice/beam: fix {} holds {} values per atom, this run needs {}", STORE_ID,
                store->width(), width);
 
-  breaks = nullptr;
+  breaks.clear();
   for (auto *f : modify->get_fix_by_style("^ice/beam/breaks$"))
-    if (!breaks) breaks = dynamic_cast<FixIceBeamBreaks *>(f);
+    if (auto *b = dynamic_cast<FixIceBeamBreaks *>(f)) breaks.push_back(b);
   velocities = damp_flag ? FixIceVelocities::use(lmp, "Bond style ice/beam") : nullptr;
   if (update->whichflag == 1) check_orientation_integration();
 
@@ -836,12 +836,12 @@ void BondIceBeam::break_bond(int n, double ratio)
     const int mj = find_slot(j, tag[i], type);
     if (mj >= 0) atom->bond_type[j][mj] = 0;
   }
-  if (breaks && (j < nlocal || tag[i] < tag[j])) {
+  if (!breaks.empty() && (j < nlocal || tag[i] < tag[j])) {
     double **x = atom->x;
     const double mid[3] = {0.5 * (x[i][0] + x[j][0]), 0.5 * (x[i][1] + x[j][1]), 0.5 * (x[i][2] + x[j][2])};
     const tagint t1 = tag[i] < tag[j] ? tag[i] : tag[j];
     const tagint t2 = tag[i] < tag[j] ? tag[j] : tag[i];
-    breaks->record(static_cast<double>(t1), static_cast<double>(t2), mid, ratio);
+    for (auto *b : breaks) b->record(static_cast<double>(t1), static_cast<double>(t2), mid, ratio);
   }
 }
 

@@ -14,6 +14,8 @@
 
 #include "bond.h"
 
+#include <vector>
+
 namespace LAMMPS_NS {
 
 class BondIceBeam : public Bond {
@@ -86,7 +88,7 @@ class BondIceBeam : public Bond {
   class FixIceStore *store = nullptr;
   class FixIceVelocities *velocities = nullptr;    // with damping: the velocities of the last evaluation
   double **vel = nullptr, **omg = nullptr;          // velocities the dashpots see this evaluation
-  class FixIceBeamBreaks *breaks = nullptr;
+  std::vector<class FixIceBeamBreaks *> breaks;     // every fix ice/beam/breaks, told of each break
 
   // bondlist entry -> slot in the owning atom's bond list
   int *slot = nullptr;

@@ -217,3 +217,21 @@ def test_restart_keeps_dtcheck_no(make_lmp, tmp_path):
     msg = lammps_error(make_lmp(), f"read_restart {restart['yes']}\n" + body)
     assert "exceeds the critical time step" in msg
 
+
+# ---- every fix ice/beam/breaks records -------------------------------------------------------------
+
+def test_two_break_recorders_both_record(lmp):
+    """A chain pulled apart breaks; two fix ice/beam/breaks see the same breaks, row for row."""
+    lmp.commands_string(chain_deck(4, 3, style_args="break yes", coeff="1e5 1e5 0.0") + """
+fix br1 all ice/beam/breaks
+fix br2 all ice/beam/breaks
+velocity all ramp vx -0.5 0.5 x 0 3 units box
+timestep 1e-5
+run 200
+""")
+    n1, n2 = lmp.extract_fix("br1", 0, 1, 0), lmp.extract_fix("br2", 0, 1, 0)
+    print(f"breaks recorded: {n1}, {n2}; broken now: {lmp.extract_fix('br1', 0, 0)}")
+    assert n1 >= 1 and n2 == n1 == lmp.extract_fix("br1", 0, 0) == lmp.extract_fix("br2", 0, 0)
+    rows1 = lmp.numpy.extract_fix("br1", 2, 2)
+    rows2 = lmp.numpy.extract_fix("br2", 2, 2)
+    assert np.array_equal(rows1, rows2)
