@@ -258,6 +258,7 @@ template <int FRICTION, int RIDGE, int HEAL, int BONDS> void PairIceFloe::eval_f
       double *hj = j < nlocal ? history->touch(j, tag[i], hint[2 * jj + 1]) : nullptr;
 
       int failed = hi[F_FAILED] != 0.0;
+      const bool failed_before = failed;
       double delta_p = hi[F_DELTA_P];
       double area_prev = hi[F_AREA];
       double tfail = hi[F_TFAIL];
@@ -310,9 +311,10 @@ template <int FRICTION, int RIDGE, int HEAL, int BONDS> void PairIceFloe::eval_f
         double fcap = fslip;
         double phi = 0.0;
         if (HEAL) {
-          // the clock advances before it is read, so the history holds the time this step used
-          // and the setup of a continued run, which re-evaluates this step, reads the same
-          if (update_history) tfail += dt;
+          // the clock of a contact that failed before this step advances before it is read, so
+          // the history holds the time this step used and the setup of a continued run, which
+          // re-evaluates this step, reads the same (0, dt, 2 dt, ... from the step of failure)
+          if (update_history && failed_before) tfail += dt;
           phi = icedem::heal_fraction(tfail, tau);
           fcap = icedem::floe_post_failure_cap(phi, fslip, ffail);
         }
