@@ -49,7 +49,7 @@ def run_dir(out: Path, h: float) -> Path:
 def run_one(h: float, params: dict, out: Path, nprocs: int = 1, deck=two_floe.DECK) -> dict:
     p = dict(params, h=h)
     t0 = time.time()
-    wd = two_floe.run_deck(p, run_dir(out, h), nprocs=nprocs, deck=deck)
+    wd = two_floe.run_deck(p, run_dir(out, h), nprocs=nprocs, deck_file=deck)
     res = recmod.analyse(two_floe.read_record(wd / "record.dat"))
     res.update(two_floe.read_summary(wd / "summary.txt"))
     res.update(h=h, wall_s=time.time() - t0)
@@ -209,7 +209,7 @@ def plot_stages(result, out, path):
         # first failure where the first bond has gone
         pts["first failure"] = result["d_first_break"]
     steps, titles = [], []
-    frames = snapshots.load_frames(wd / "data.initial", dump)
+    frames = snapshots.load_frames(wd / "initial.data", dump)
     have = np.array([f["step"] for f in frames])
     for name, d in pts.items():
         i = int(np.argmin(np.abs(rec["disp_m"] - d)))
@@ -230,7 +230,7 @@ def plot_stages(result, out, path):
         damaged = f["v_brk"] >= 2 if "v_brk" in f else np.zeros(len(f["xy"]), bool)
         xc = float(np.median(f["xy"][damaged, 0])) if damaged.sum() >= 3 else xc0
         wins.append((xc - half, xc + half))
-    snapshots.render(wd / "data.initial", dump, path, steps=steps, titles=titles, xwindow=wins)
+    snapshots.render(wd / "initial.data", dump, path, steps=steps, titles=titles, xwindow=wins)
     return path
 
 
@@ -267,8 +267,8 @@ def main(argv=None) -> int:
     parser.add_argument("--thicknesses", type=float, nargs="+", help="ice thicknesses (m)")
     parser.add_argument("--full", action="store_true",
                         help="the deck's default (publication-like) resolution, with dumps")
-    parser.add_argument("--jobs", type=int, default=2, help="runs side by side (default 2)")
-    parser.add_argument("--np", type=int, default=1, dest="nprocs", help="MPI ranks per run")
+    parser.add_argument("--jobs", type=int, default=2, help="runs side by side (count, default 2)")
+    parser.add_argument("--np", type=int, default=1, dest="nprocs", help="MPI ranks per run (count, default 1)")
     parser.add_argument("--var", action="append", default=[], metavar="NAME=VALUE",
                         help="any deck variable, e.g. --var nlayers=5 (repeatable)")
     parser.add_argument("--replot", action="store_true",

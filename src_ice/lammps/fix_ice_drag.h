@@ -45,6 +45,7 @@ class FixIceDrag : public Fix {
   using ApplyFn = void (FixIceDrag::*)(bool);
   template <bool COLUMN> static ApplyFn select(int flags);
   ApplyFn apply = nullptr;
+  void check_shape_matches_buoyancy();
 
   IceParam rho_w, cd, level, current[3];
   IceParam rho_air, cd_air, wind[3], skin_ch, rot_cr;

@@ -59,6 +59,7 @@ class PairIceContact : public Pair {
   enum { H_XI0 = 0, H_XI1, H_XI2, H_DELTA_P, H_PLASTIC, H_SLIDING, H_NHIST };
 
  protected:
+  PairIceContact(class LAMMPS *, const char *style);    // for derived styles: their name
   std::string style_name;
   const char *strength_label = "plastic limit sigma_p";
   const char *strength_symbol = "sigma_p";
@@ -87,9 +88,20 @@ class PairIceContact : public Pair {
   void mix(int, int);
   void check_common(int need_dimension);
   void check_time_step();
+  std::string instance_suffix();
+  void warn_history_not_written();
   // upper bound of k_n / E for a type pair, from the per-type extremes gathered in setup()
   virtual double stiffness_bound(int, int);
   double *minmass = nullptr;
+  double **overlap_bound = nullptr;    // extract("overlap_bound"), filled when asked
+  // the guard's contract (docs/fix_ice_guard.md): the largest overlap, as a fraction of the smaller
+  // radius, the law promises per type pair (0 = none). ice/contact's plastic cap lets blocks slide
+  // through each other at constant force, so with it no bound is promised; without it, only this
+  // loose geometric one: the smaller block's centre does not enter the other
+  static constexpr double GEOMETRIC_OVERLAP_BOUND = 1.0;
+  virtual void fill_overlap_bound();
+  int overlap_exempt_column = -1;    // extract("overlap_exempt"): svector column of single() whose
+                                     // nonzero value exempts a contact from the bound (-1: none)
   int parse_common_keyword(int narg, char **arg, int iarg);
   void parse_coeff_values(int narg, char **arg, const char *strength_name, double values[5]);
   static bool bonded(int i, int j, const int *num_bond, int *const *bond_type,

@@ -5,6 +5,8 @@
 #include "pair_ice_floe.h"
 
 #include "contact_history.h"
+#include "ice_cite.h"
+#include "ice_param.h"
 #include "core/contact.h"
 #include "core/floe.h"
 
@@ -14,6 +16,7 @@
 #include "error.h"
 #include "force.h"
 #include "memory.h"
+#include "modify.h"
 #include "neigh_list.h"
 #include "update.h"
 
@@ -23,13 +26,14 @@
 using namespace LAMMPS_NS;
 using icedem::Vec3;
 
-PairIceFloe::PairIceFloe(LAMMPS *lmp) : PairIceContact(lmp)
+PairIceFloe::PairIceFloe(LAMMPS *lmp) : PairIceContact(lmp, "ice/floe")
 {
-  style_name = "ice/floe";
+  IceCite::add(lmp, IceCite::FLOE_CONTACT);
   strength_label = "fracture toughness K_Ic";
   strength_symbol = "K_Ic";
   delete history;
   history = new ContactHistory(lmp, style_name, "ICE_FLOE_HISTORY", F_NHIST);
+  overlap_exempt_column = 4;    // single()'s failed flag: failed contacts overlap by design
   comm_forward = 2;    // thickness, and radius when ridging
 }
 
@@ -51,13 +55,13 @@ void PairIceFloe::settings(int narg, char **arg)
     const std::string key = arg[iarg];
     if (iarg + 1 >= narg) error->all(FLERR, "Pair style ice/floe: keyword '{}' needs a value", key);
     if (key == "rho_w" || key == "rho_i" || key == "g") {
-      const double val = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      const double val = IceInput::number(lmp, "Pair style ice/floe", key, arg[iarg + 1]);
       if (!(val > 0.0)) error->all(FLERR, "Pair style ice/floe: {} must be > 0, got {}", key, val);
       (key == "rho_w" ? rho_w : key == "rho_i" ? rho_i : gravity) = val;
     } else if (key == "ridging") {
-      ridging = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      ridging = IceInput::logical(lmp, "Pair style ice/floe", "keyword ridging", arg[iarg + 1]);
     } else if (key == "heal") {
-      heal_tau = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      heal_tau = IceInput::number(lmp, "Pair style ice/floe", "heal time tau", arg[iarg + 1]);
       if (heal_tau < 0.0)
         error->all(FLERR, "Pair style ice/floe: heal time tau must be >= 0 (0 = no healing), got {}",
                    heal_tau);
@@ -115,7 +119,8 @@ void PairIceFloe::init_style()
     for (int j = i; j <= n; j++)
       if (mu[i][j] > 0.0) friction = 1;
   history_active = 1;
-  history->init(maxpartner);
+  history->init(maxpartner, instance_suffix());
+  if (ridging) check_ridging_integrator();
 
   const int heal = heal_tau > 0.0 ? 1 : 0;
   static const FloeEvalFn table[16] = {
@@ -130,11 +135,50 @@ void PairIceFloe::init_style()
   floe_evalfn = table[friction * 8 + ridging * 4 + heal * 2 + bonds_active];
 }
 
+// ridging changes the floes' radii, so their moment of inertia must follow the current radius as a
+// disc's: fix nve/sphere with its disc keyword (the keyword itself is not visible to a plugin through
+// the public LAMMPS headers; docs/pair_ice_floe.md asks for it)
+void PairIceFloe::check_ridging_integrator()
+{
+  if (modify->get_fix_by_style("^nve/sphere").empty())
+    error->all(FLERR, "Pair style ice/floe: keyword ridging yes changes the floes' radii and needs 'fix ID group "
+               "nve/sphere disc' (it integrates rotation with the disc inertia of the current radius); no fix "
+               "nve/sphere is defined");
+}
+
 // k_n / E = min(h_i, h_j) <= min of the two types' thickest floes
 double PairIceFloe::stiffness_bound(int i, int j)
 {
   if (!maxthick) return 0.0;
   return std::min(maxthick[i], maxthick[j]);
+}
+
+// An intact contact carries less than K_Ic h^(3/2) with k_n = E h, h = min(h_i, h_j), so it
+// overlaps by less than K_Ic sqrt(h) / E; the bound is twice that over the smallest radius of the
+// two types (at most the geometric bound; the bound alone where K_Ic = 0). With healing, a healed contact keeps the overlap it
+// failed at as its offset, so no bound is promised (0). Collective: reduces the radii.
+void PairIceFloe::fill_overlap_bound()
+{
+  PairIceContact::fill_overlap_bound();
+  const int n = atom->ntypes;
+  auto *loc = new double[n + 1];
+  auto *rmin = new double[n + 1];
+  for (int t = 0; t <= n; t++) loc[t] = -DBL_MAX;
+  for (int i = 0; i < atom->nlocal; i++) loc[atom->type[i]] = std::max(loc[atom->type[i]], -atom->radius[i]);
+  MPI_Allreduce(loc, rmin, n + 1, MPI_DOUBLE, MPI_MAX, world);
+  for (int i = 1; i <= n; i++)
+    for (int j = 1; j <= n; j++) {
+      double &b = overlap_bound[i][j];
+      b = GEOMETRIC_OVERLAP_BOUND;
+      const int lo = std::min(i, j), hi = std::max(i, j);    // coefficients are kept for i <= j
+      const double r = std::min(-rmin[i], -rmin[j]);
+      const double h = maxthick ? std::min(maxthick[i], maxthick[j]) : 0.0;
+      if (heal_tau > 0.0) b = 0.0;
+      else if (strength[lo][hi] > 0.0 && E[lo][hi] > 0.0 && r > 0.0 && h > 0.0)
+        b = std::min(b, 2.0 * strength[lo][hi] * std::sqrt(h) / (E[lo][hi] * r));
+    }
+  delete[] loc;
+  delete[] rmin;
 }
 
 int PairIceFloe::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/, int * /*pbc*/)
