@@ -57,6 +57,7 @@ inline FloeForces floe_contact(const FloeCoeff &c, const FloePair &p, FloeHistor
   const double kn = floe_normal_stiffness(c.E, p.ha, p.hb);
   const double fdamp = -dashpot(c.zeta, kn, p.meff) * vn;
   bool failed = h.failed;
+  const bool failed_before = h.failed;
   double delta_p = h.delta_p, area_prev = h.area, tfail = h.tfail;
   const double ffail = c.K_Ic > 0.0 ? floe_failure_force(c.K_Ic, p.ha, p.hb) : DBL_MAX;
 
@@ -102,6 +103,9 @@ inline FloeForces floe_contact(const FloeCoeff &c, const FloePair &p, FloeHistor
     double fcap = fslip;
     double phi = 0.0;
     if (HEAL) {
+      // from the step after failure the clock advances before it is read, so the history holds
+      // the time this step read (a setup that re-reads the history repeats this step's cap)
+      if (advance && failed_before) tfail += dt;
       phi = heal_fraction(tfail, c.heal_tau);
       fcap = floe_post_failure_cap(phi, fslip, ffail);
     }
@@ -114,10 +118,7 @@ inline FloeForces floe_contact(const FloeCoeff &c, const FloePair &p, FloeHistor
       if (advance && grow > 0.0) out.area_growth = grow;
       area_prev = area;
     }
-    if (HEAL && advance) {
-      tfail += dt;
-      if (phi >= 1.0) failed = false;    // healed: intact again, elastic from the current offset
-    }
+    if (HEAL && advance && phi >= 1.0) failed = false;    // healed: intact again, elastic from the current offset
   }
 
   out.fn = fn;

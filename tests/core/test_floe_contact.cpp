@@ -92,6 +92,29 @@ TEST(FloeContact, HealsBackToIntactAfterTau)
   EXPECT_EQ(steps, 5);
 }
 
+TEST(FloeContact, ReadingTheHistoryRepeatsTheLastStepWhileHealing)
+{
+  // the setup of a continued run evaluates the last step again without advancing: while a failed
+  // contact heals under a closing motion (the damped force presses on the healing cap), that must
+  // give the last step's force, so the clock the history holds must be the one the step read
+  const double tau = 0.05, dt = 0.01;
+  FloeCoeff c = coeff(1e5, tau);
+  c.zeta = 0.3;
+  FloePair p = pair(99.99);
+  p.dv = Vec3{-0.01, 0.0, 0.0};
+  FloeHistory h;
+  floe_contact<false, false, true>(c, p, h, dt, true);
+  ASSERT_TRUE(h.failed);
+  for (int step = 0; step < 3; ++step) {
+    p.r -= 1e-4;
+    p.delta += 1e-4;
+    const auto last = floe_contact<false, false, true>(c, p, h, dt, true);
+    ASSERT_TRUE(h.failed);
+    const auto again = floe_contact<false, false, true>(c, p, h, dt, false);
+    EXPECT_EQ(again.fn, last.fn) << "step " << step;
+  }
+}
+
 TEST(FloeContact, WithoutAdvanceTheHistoryIsOnlyRead)
 {
   FloeHistory h;
