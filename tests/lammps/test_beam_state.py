@@ -235,3 +235,22 @@ run 200
     rows1 = lmp.numpy.extract_fix("br1", 2, 2)
     rows2 = lmp.numpy.extract_fix("br2", 2, 2)
     assert np.array_equal(rows1, rows2)
+
+
+def test_continued_run_on_2_and_4_ranks(run_mpi):
+    """The damped chain cut by rank boundaries (bonds cross them): run 500 + run 500 on 2 and 4
+    ranks equals run 1000 on 1 rank to round-off of another summation order (1e-12 of the
+    largest displacement; with the full-step velocities at the second setup: 1.1e-7)."""
+    from beam_util import read_dump_positions
+    dump = "write_dump all custom final.dump id x y z modify format float %.17g sort id\n"
+    ref = read_dump_positions(run_mpi(_damped_chain(3) + "run 1000\n" + dump, 1, name="straight").workdir
+                              / "final.dump")
+    start = np.stack([np.arange(N, dtype=float), np.zeros(N), np.zeros(N)], axis=1)
+    disp = np.abs(ref[:, 1:] - start).max()
+    assert disp > 1e-4
+    for n in (2, 4):
+        got = read_dump_positions(run_mpi(_damped_chain(3) + "run 500\nrun 500\n" + dump, n,
+                                          name="split").workdir / "final.dump")
+        err = np.abs(got[:, 1:] - ref[:, 1:]).max() / disp
+        print(f"{n} ranks, run 500 + 500 vs 1 rank run 1000: {err:.2e} of the displacement")
+        assert err < 1e-12
