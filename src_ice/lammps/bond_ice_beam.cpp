@@ -12,6 +12,7 @@
 #include "core/beam.h"
 #include "fix_ice_beam_breaks.h"
 #include "fix_ice_store.h"
+#include "fix_ice_velocities.h"
 #include "ice_cite.h"
 #include "ice_param.h"
 
@@ -26,8 +27,10 @@
 #include "update.h"
 
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 #include <string>
+#include <vector>
 
 using namespace LAMMPS_NS;
 
@@ -38,6 +41,19 @@ using icedem::Vec3;
 namespace {
 constexpr const char *STORE_ID = "ICE_BEAM_STATE";
 constexpr double NO_BONDS_DT = 1.0e300;    // critical step reported when no bond is intact
+
+// fix styles of this host that integrate the particles' orientations (atom->quat) along with
+// their positions; any other time integrator leaves a bonded particle's frame fixed
+constexpr const char *ORIENTATION_INTEGRATORS[] = {"nve/bpm/sphere"};
+// fix styles that prescribe the motion (the user's to choose, as for a clamp): not integrators
+constexpr const char *PRESCRIBED_MOTION[] = {"move"};
+
+template <std::size_t N> bool style_in(const char *style, const char *const (&names)[N])
+{
+  for (const char *name : names)
+    if (utils::strmatch(style, fmt::format("^{}", name))) return true;
+  return false;
+}
 
 icedem::BeamStiffness stiffness_of(const double *s)
 {
@@ -319,15 +335,75 @@ void BondIceBeam::init_style()
     error->all(FLERR, "Bond style ice/beam: fix {} holds {} values per atom, this run needs {}", STORE_ID,
                store->width(), width);
 
-  breaks = nullptr;
+  breaks.clear();
   for (auto *f : modify->get_fix_by_style("^ice/beam/breaks$"))
-    if (!breaks) breaks = dynamic_cast<FixIceBeamBreaks *>(f);
+    if (auto *b = dynamic_cast<FixIceBeamBreaks *>(f)) breaks.push_back(b);
+  velocities = damp_flag ? FixIceVelocities::use(lmp, "Bond style ice/beam") : nullptr;
+  if (update->whichflag == 1) check_orientation_integration();
 
   nslot = -1;    // remap the bond list at the first compute
   need_check = true;
   dt_checked = 0.0;
   refresh_constants = true;
   select_kernel();
+}
+
+/* ----------------------------------------------------------------------
+   a run must turn the frames of the bonded particles it moves: every particle
+   with an intact bond (and each bond partner held on this rank) that a time
+   integrator moves must be in the group of an orientation integrator.
+   Particles no integrator moves (clamps) or whose motion a fix prescribes
+   keep their frame as their motion has it.
+------------------------------------------------------------------------- */
+
+void BondIceBeam::check_orientation_integration()
+{
+  const auto &fixes = modify->get_fix_list();
+  const int nfix = static_cast<int>(fixes.size());
+  int moved = 0, turned = 0;
+  auto integrator = [](const Fix *f) { return f->time_integrate && !style_in(f->style, PRESCRIBED_MOTION); };
+  for (const Fix *f : fixes) {
+    if (!integrator(f)) continue;
+    moved |= f->groupbit;
+    if (style_in(f->style, ORIENTATION_INTEGRATORS)) turned |= f->groupbit;
+  }
+  const int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  const tagint *tag = atom->tag;
+  std::vector<int> culprit(nfix > 0 ? nfix : 1, 0);    // fixes that move such a particle
+  bigint nbad = 0;
+  tagint first = 0;
+  auto check = [&](int i) {
+    if (!(mask[i] & moved) || (mask[i] & turned)) return;
+    nbad++;
+    if (first == 0 || tag[i] < first) first = tag[i];
+    for (int k = 0; k < nfix; k++)
+      if (integrator(fixes[k]) && (mask[i] & fixes[k]->groupbit)) culprit[k] = 1;
+  };
+  for (int i = 0; i < nlocal; i++)
+    for (int m = 0; m < atom->num_bond[i]; m++) {
+      if (atom->bond_type[i][m] <= 0) continue;
+      check(i);
+      const int j = atom->map(atom->bond_atom[i][m]);
+      if (j >= 0 && j < nlocal) check(j);
+    }
+  bigint nbad_all = 0;
+  MPI_Allreduce(&nbad, &nbad_all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (nbad_all == 0) return;
+  tagint first_all = 0;
+  const tagint mine = first > 0 ? first : MAXTAGINT;
+  MPI_Allreduce(&mine, &first_all, 1, MPI_LMP_TAGINT, MPI_MIN, world);
+  std::vector<int> culprit_all(culprit.size(), 0);
+  MPI_Allreduce(culprit.data(), culprit_all.data(), static_cast<int>(culprit.size()), MPI_INT, MPI_MAX, world);
+  std::string names;
+  for (int k = 0; k < nfix; k++)
+    if (culprit_all[k]) names += fmt::format("{}fix {} ({})", names.empty() ? "" : ", ", fixes[k]->id, fixes[k]->style);
+  std::string wanted;
+  for (const char *name : ORIENTATION_INTEGRATORS) wanted += fmt::format("{}fix {}", wanted.empty() ? "" : " or ", name);
+  error->all(FLERR,
+             "Bond style ice/beam: {} bonded particle(s) (e.g. atom {}) are moved by {}, which leaves their "
+             "orientation unchanged, so their bonds would resist no rotation; integrate them with {}",
+             nbad_all, first_all, names, wanted);
 }
 
 /* ----------------------------------------------------------------------
@@ -610,6 +686,12 @@ void BondIceBeam::compute(int eflag, int vflag)
   }
   if (dtcheck_flag && update->whichflag == 1 && update->dt != dt_checked) check_time_step();
 
+  // the dashpots see atom->v and atom->omega, except at the setup of a run that continues the
+  // last evaluation, where they see the velocities of that evaluation (fix_ice_velocities.h)
+  vel = atom->v;
+  omg = atom->omega;
+  if (velocities && update->setupflag) velocities->setup_velocities(vel, omg);
+
   (this->*kernel[evflag ? 1 : 0])(eflag);
 }
 
@@ -680,7 +762,7 @@ ICEDEM_HOT void BondIceBeam::eval_body(int eflag)
   const int nlocal = atom->nlocal;
   const int newton_bond = force->newton_bond;
   const tagint *tag = atom->tag;
-  double **x = atom->x, **v = atom->v, **omega = atom->omega, **quat = atom->quat;
+  double **x = atom->x, **v = vel, **omega = omg, **quat = atom->quat;
   double **f = atom->f, **torque = atom->torque;
   double **vals = store->values;
   const int *kind = section_kind;
@@ -761,12 +843,12 @@ void BondIceBeam::break_bond(int n, double ratio)
     const int mj = find_slot(j, tag[i], type);
     if (mj >= 0) atom->bond_type[j][mj] = 0;
   }
-  if (breaks && (j < nlocal || tag[i] < tag[j])) {
+  if (!breaks.empty() && (j < nlocal || tag[i] < tag[j])) {
     double **x = atom->x;
     const double mid[3] = {0.5 * (x[i][0] + x[j][0]), 0.5 * (x[i][1] + x[j][1]), 0.5 * (x[i][2] + x[j][2])};
     const tagint t1 = tag[i] < tag[j] ? tag[i] : tag[j];
     const tagint t2 = tag[i] < tag[j] ? tag[j] : tag[i];
-    breaks->record(static_cast<double>(t1), static_cast<double>(t2), mid, ratio);
+    for (auto *b : breaks) b->record(static_cast<double>(t1), static_cast<double>(t2), mid, ratio);
   }
 }
 
@@ -926,6 +1008,7 @@ double BondIceBeam::equilibrium_distance(int /*type*/)
 
 void BondIceBeam::write_restart(FILE *fp)
 {
+  write_restart_settings(fp);
   const int np1 = atom->nbondtypes + 1;
   fwrite(&E[1], sizeof(double), np1 - 1, fp);
   fwrite(&nu[1], sizeof(double), np1 - 1, fp);
@@ -939,6 +1022,7 @@ void BondIceBeam::write_restart(FILE *fp)
 
 void BondIceBeam::read_restart(FILE *fp)
 {
+  read_restart_settings(fp);
   allocate();
   const int nt = atom->nbondtypes;
   if (comm->me == 0) {

@@ -14,6 +14,8 @@
 
 #include "bond.h"
 
+#include <vector>
+
 namespace LAMMPS_NS {
 
 class BondIceBeam : public Bond {
@@ -86,7 +88,9 @@ class BondIceBeam : public Bond {
   bool refresh_constants = true;    // recompute per-bond constants at the first mapping of a run
 
   class FixIceStore *store = nullptr;
-  class FixIceBeamBreaks *breaks = nullptr;
+  class FixIceVelocities *velocities = nullptr;    // with damping: the velocities of the last evaluation
+  double **vel = nullptr, **omg = nullptr;          // velocities the dashpots see this evaluation
+  std::vector<class FixIceBeamBreaks *> breaks;     // every fix ice/beam/breaks, told of each break
 
   // bondlist entry -> slot in the owning atom's bond list
   int *slot = nullptr;
@@ -97,6 +101,7 @@ class BondIceBeam : public Bond {
   bigint nreset = 0;    // slots found holding another bond's state (reported once per run)
 
   void allocate();
+  void check_orientation_integration();
   void check_time_step();
   void map_slots();
   void set_reference(int n);

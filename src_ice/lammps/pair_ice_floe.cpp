@@ -34,6 +34,7 @@ PairIceFloe::PairIceFloe(LAMMPS *lmp) : PairIceContact(lmp, "ice/floe")
   delete history;
   history = new ContactHistory(lmp, style_name, "ICE_FLOE_HISTORY", F_NHIST);
   overlap_exempt_column = 4;    // single()'s failed flag: failed contacts overlap by design
+  comm_forward = 2;    // thickness, and radius when ridging
 }
 
 PairIceFloe::~PairIceFloe()
@@ -181,9 +182,8 @@ void PairIceFloe::fill_overlap_bound()
   delete[] rmin;
 }
 
-int PairIceFloe::pack_forward_comm(int n, int *list, double *buf, int pbc_flag, int *pbc)
+int PairIceFloe::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/, int * /*pbc*/)
 {
-  if (comm_mode == COMM_VELOCITIES) return PairIceContact::pack_forward_comm(n, list, buf, pbc_flag, pbc);
   int m = 0;
   for (int k = 0; k < n; k++) {
     buf[m++] = thickness[list[k]];
@@ -194,10 +194,6 @@ int PairIceFloe::pack_forward_comm(int n, int *list, double *buf, int pbc_flag, 
 
 void PairIceFloe::unpack_forward_comm(int n, int first, double *buf)
 {
-  if (comm_mode == COMM_VELOCITIES) {
-    PairIceContact::unpack_forward_comm(n, first, buf);
-    return;
-  }
   int m = 0;
   for (int i = first; i < first + n; i++) {
     thickness[i] = buf[m++];
@@ -221,10 +217,7 @@ void PairIceFloe::compute(int eflag, int vflag)
       }
     }
   }
-  if (comm_each_step) {
-    comm_mode = COMM_FLOE;
-    comm->forward_comm(this, ridging ? 2 : 1);
-  }
+  if (comm_each_step) comm->forward_comm(this, ridging ? 2 : 1);
   prepare_velocities();
   if (ridging && atom->nmax > nmax_ridge) {
     nmax_ridge = atom->nmax;
@@ -359,7 +352,7 @@ template <int FRICTION, int RIDGE, int HEAL, int BONDS> void PairIceFloe::eval_f
       if (evflag) ev_tally_xyz(i, j, nlocal, 0, out.energy, 0.0, fvec.x, fvec.y, 0.0, d.x, d.y, 0.0);
     }
   }
-  history->end_step(update_history);
+  history->end_step();
 
   // volume-conserving ridging: the plan area each owned floe lost this step is applied at the
   // start of the next step (so that this step's forces, and a restart's setup, see one geometry)
