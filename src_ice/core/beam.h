@@ -387,29 +387,68 @@ ICEDEM_HOT double beam_energy_2d(const BeamKinematics2 &k, const BeamStiffness &
 }
 
 // ---- Failure --------------------------------------------------------------------------------
-// Largest tensile fibre stress at either end: sigma = N/A + |M_h| c_h / I_h + |M_w| c_w / I_w
-// (for a circle, the two bending terms combine to |M| R / I). Compression alone (N <= 0, M = 0)
-// gives sigma <= 0 and never breaks.
-inline double fibre_stress(double N, double Mh, double Mw, const Section &s)
+// Per-bond section factors of the stresses, computed once with the stiffness: 1/A, c_h/I_h,
+// c_w/I_w, alpha_s/A, c_t/J (the loop multiplies, never divides).
+struct StressFactors {
+  double inv_A = 0.0, h = 0.0, w = 0.0, shear = 0.0, torsion = 0.0;
+};
+inline StressFactors stress_factors(const Section &s)
 {
-  return N / s.A + std::fabs(Mh) * s.c_h / s.I_h + std::fabs(Mw) * s.c_w / s.I_w;
+  return {1.0 / s.A, s.c_h / s.I_h, s.c_w / s.I_w, s.alpha_s / s.A, s.c_t / s.J};
 }
-inline double fibre_stress_circle(double N, double Mabs, const Section &s)
+
+// Largest tensile fibre stress sigma and shear stress tau of a bond, at the worse end, with the
+// largest end moment |M| and the transverse force V = |M1 + M2|/L (equilibrium of the element):
+//   sigma = N/A + |M_h| c_h / I_h + |M_w| c_w / I_w  (a circle: |M| R / I, any direction),
+//   tau = alpha_s V / A + |T| c_t / J  (transverse shear plus torsion, added where both peak:
+//   conservative). Compression alone (N <= 0, M = 0) gives sigma <= 0 and never breaks.
+struct BeamStress {
+  double sigma = 0.0, tau = 0.0, Mmax = 0.0, V = 0.0;
+};
+
+// 3D: M_h is the moment's part normal to the section's height axis b1 (it bends the height
+// plane), M_w its part along b1; iso: a circle or square, where only |M| matters
+inline BeamStress beam_stress_3d(const BeamLoads3 &l, const Vec3 &b1, double invL, const StressFactors &f,
+                                 bool iso)
 {
-  return N / s.A + Mabs * s.c_h / s.I_h;
+  BeamStress out;
+  out.V = norm(l.M1 + l.M2) * invL;
+  const double m1 = dot(l.M1, l.M1), m2 = dot(l.M2, l.M2);
+  out.Mmax = std::sqrt(m1 > m2 ? m1 : m2);
+  if (iso) {
+    out.sigma = l.N * f.inv_A + out.Mmax * f.h;
+  } else {
+    const double h1 = dot(l.M1, b1), h2 = dot(l.M2, b1);
+    const double r1 = m1 - h1 * h1, r2 = m2 - h2 * h2;
+    const double s1 = std::sqrt(r1 > 0.0 ? r1 : 0.0) * f.h + std::fabs(h1) * f.w;
+    const double s2 = std::sqrt(r2 > 0.0 ? r2 : 0.0) * f.h + std::fabs(h2) * f.w;
+    out.sigma = l.N * f.inv_A + (s1 > s2 ? s1 : s2);
+  }
+  out.tau = out.V * f.shear + std::fabs(l.T) * f.torsion;
+  return out;
 }
-// Largest shear stress: tau = alpha V / A + |T| c_t / J (transverse shear plus torsion, added
-// at the point where both peak: conservative).
-inline double shear_stress(double V, double T, const Section &s)
+
+// 2D (vertical section, bending in the plane, no torsion)
+inline BeamStress beam_stress_2d(const BeamLoads2 &l, double invL, const StressFactors &f)
 {
-  return s.alpha_s * V / s.A + std::fabs(T) * s.c_t / s.J;
+  BeamStress out;
+  const double m1 = std::fabs(l.M1), m2 = std::fabs(l.M2);
+  out.Mmax = m1 > m2 ? m1 : m2;
+  out.V = std::fabs(l.M1 + l.M2) * invL;
+  out.sigma = l.N * f.inv_A + out.Mmax * f.h;
+  out.tau = out.V * f.shear;
+  return out;
 }
-// Stress ratio of the bond: max(sigma/sigma_t, tau/tau_s); the bond fails at >= 1.
-inline double failure_ratio(double sigma, double tau, double sigma_t, double tau_s)
+
+// Stress ratio of the bond, max(sigma/sigma_t, tau/tau_s), from the inverse strengths
+inline double failure_ratio(const BeamStress &s, double inv_sigma_t, double inv_tau_s)
 {
-  const double a = sigma / sigma_t, b = tau / tau_s;
+  const double a = s.sigma * inv_sigma_t, b = s.tau * inv_tau_s;
   return a > b ? a : b;
 }
+
+// The bond breaks when its stress ratio reaches 1 (tensile fibre stress sigma_t or shear tau_s)
+inline bool beam_breaks(double ratio) { return ratio >= 1.0; }
 
 // ---- Stability ------------------------------------------------------------------------------
 // Largest eigenvalue omega^2 of one bond element with lumped masses m_i and inertias I_i

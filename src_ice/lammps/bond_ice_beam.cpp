@@ -67,6 +67,12 @@ icedem::BeamStiffness stiffness_of(const double *s)
   return k;
 }
 
+icedem::StressFactors factors_of(const double *s)
+{
+  return {s[BondIceBeam::FA], s[BondIceBeam::FH], s[BondIceBeam::FW], s[BondIceBeam::FS],
+          s[BondIceBeam::FT]};
+}
+
 icedem::BeamDamping damping_of(const double *s)
 {
   icedem::BeamDamping c;
@@ -79,7 +85,8 @@ icedem::BeamDamping damping_of(const double *s)
 
 // Result of evaluating one bond: generalised loads and, for the failure check, the stresses.
 struct Eval {
-  double N = 0.0, Mmax = 0.0, V = 0.0, T = 0.0, sigma = 0.0, tau = 0.0, energy = 0.0;
+  double N = 0.0, T = 0.0, energy = 0.0;
+  icedem::BeamStress stress;                            // sigma, tau, largest end moment, shear force
   double f1[3] = {0.0, 0.0, 0.0};                       // force on particle 1 (lower tag)
   double tq1[3] = {0.0, 0.0, 0.0}, tq2[3] = {0.0, 0.0, 0.0};
 };
@@ -566,11 +573,12 @@ void BondIceBeam::fill_constants(int type, int a, int b, double *s) const
   s[CS] = c.c_s;
   s[CR] = c.c_r;
   s[CT] = c.c_t;
-  s[FA] = 1.0 / sec.A;
-  s[FH] = sec.c_h / sec.I_h;
-  s[FW] = sec.c_w / sec.I_w;
-  s[FS] = sec.alpha_s / sec.A;
-  s[FT] = sec.c_t / sec.J;
+  const icedem::StressFactors f = icedem::stress_factors(sec);
+  s[FA] = f.inv_A;
+  s[FH] = f.h;
+  s[FW] = f.w;
+  s[FS] = f.shear;
+  s[FT] = f.torsion;
 }
 
 /* ----------------------------------------------------------------------
@@ -606,24 +614,7 @@ ICEDEM_HOT void evaluate(const double *s, const double *x1, const double *x2, co
     const icedem::BeamLoads3 l = icedem::beam_loads_3d(kin, rates, k, c, L0, iso);
     out.N = l.N;
     out.T = l.T;
-    if (STRESS) {
-      const Vec3 Msum = l.M1 + l.M2;
-      out.V = icedem::norm(Msum) * kin.invL;
-      const double m1 = icedem::dot(l.M1, l.M1), m2 = icedem::dot(l.M2, l.M2);
-      if (iso) {
-        out.Mmax = std::sqrt(m1 > m2 ? m1 : m2);
-        out.sigma = l.N * s[BondIceBeam::FA] + out.Mmax * s[BondIceBeam::FH];
-      } else {
-        // moment about the height axis b1 bends in the width plane (I_w), the rest in the height plane
-        const double h1 = icedem::dot(l.M1, kin.b1), h2 = icedem::dot(l.M2, kin.b1);
-        const double r1 = m1 - h1 * h1, r2 = m2 - h2 * h2;
-        const double s1 = std::sqrt(r1 > 0.0 ? r1 : 0.0) * s[BondIceBeam::FH] + std::fabs(h1) * s[BondIceBeam::FW];
-        const double s2 = std::sqrt(r2 > 0.0 ? r2 : 0.0) * s[BondIceBeam::FH] + std::fabs(h2) * s[BondIceBeam::FW];
-        if (STRESS == 2) out.Mmax = std::sqrt(m1 > m2 ? m1 : m2);
-        out.sigma = l.N * s[BondIceBeam::FA] + (s1 > s2 ? s1 : s2);
-      }
-      out.tau = out.V * s[BondIceBeam::FS] + std::fabs(l.T) * s[BondIceBeam::FT];
-    }
+    if (STRESS) out.stress = icedem::beam_stress_3d(l, kin.b1, kin.invL, factors_of(s), iso);
     const icedem::BeamAction3 act = icedem::beam_action_3d(kin, l);
     out.f1[0] = act.F1.x, out.f1[1] = act.F1.y, out.f1[2] = act.F1.z;
     out.tq1[0] = act.tq1.x, out.tq1[1] = act.tq1.y, out.tq1[2] = act.tq1.z;
@@ -646,13 +637,7 @@ ICEDEM_HOT void evaluate(const double *s, const double *x1, const double *x2, co
     }
     const icedem::BeamLoads2 l = icedem::beam_loads_2d(kin, vx, vy, om1, om2, k, c, L0);
     out.N = l.N;
-    if (STRESS) {
-      const double m1 = std::fabs(l.M1), m2 = std::fabs(l.M2);
-      out.Mmax = m1 > m2 ? m1 : m2;
-      out.V = std::fabs(l.M1 + l.M2) * kin.invL;
-      out.sigma = l.N * s[BondIceBeam::FA] + out.Mmax * s[BondIceBeam::FH];
-      out.tau = out.V * s[BondIceBeam::FS];
-    }
+    if (STRESS) out.stress = icedem::beam_stress_2d(l, kin.invL, factors_of(s));
     icedem::beam_action_2d(kin, l, out.f1[0], out.f1[1]);
     out.f1[2] = 0.0;
     out.tq1[0] = out.tq1[1] = out.tq2[0] = out.tq2[1] = 0.0;
@@ -795,9 +780,9 @@ ICEDEM_HOT void BondIceBeam::eval_body(int eflag)
     evaluate<DIM3, DAMP, BREAK>(s, x[a], x[b], orient[a], orient[b], v[a], v[b], omega[a], omega[b], iso, e,
                                 EVFLAG && eflag);
     if (BREAK) {
-      const double rs = e.sigma * inv_sigma_t[type], rt = e.tau * inv_tau_s[type];
-      if (rs >= 1.0 || rt >= 1.0) {
-        break_bond(n, rs > rt ? rs : rt);
+      const double ratio = icedem::failure_ratio(e.stress, inv_sigma_t[type], inv_tau_s[type]);
+      if (icedem::beam_breaks(ratio)) {
+        break_bond(n, ratio);
         continue;
       }
     }
@@ -893,21 +878,21 @@ int BondIceBeam::local_state(int n, double *out)
   if (dim3) {
     // without damping the velocities need not be current on ghosts: evaluate elastically
     if (damp_flag)
-      evaluate<1, 1, 2>(s, x[a], x[b], ra.m, rb.m, v[a], v[b], omega[a], omega[b], iso, e, false);
+      evaluate<1, 1, 1>(s, x[a], x[b], ra.m, rb.m, v[a], v[b], omega[a], omega[b], iso, e, false);
     else
-      evaluate<1, 0, 2>(s, x[a], x[b], ra.m, rb.m, v[a], v[b], omega[a], omega[b], iso, e, false);
+      evaluate<1, 0, 1>(s, x[a], x[b], ra.m, rb.m, v[a], v[b], omega[a], omega[b], iso, e, false);
   } else {
     if (damp_flag)
-      evaluate<0, 1, 2>(s, x[a], x[b], quat[a], quat[b], v[a], v[b], omega[a], omega[b], iso, e, false);
+      evaluate<0, 1, 1>(s, x[a], x[b], quat[a], quat[b], v[a], v[b], omega[a], omega[b], iso, e, false);
     else
-      evaluate<0, 0, 2>(s, x[a], x[b], quat[a], quat[b], v[a], v[b], omega[a], omega[b], iso, e, false);
+      evaluate<0, 0, 1>(s, x[a], x[b], quat[a], quat[b], v[a], v[b], omega[a], omega[b], iso, e, false);
   }
   out[0] = static_cast<double>(tag[a]);
   out[1] = static_cast<double>(tag[b]);
-  out[2] = icedem::failure_ratio(e.sigma, e.tau, sigma_t[type], tau_s[type]);
+  out[2] = icedem::failure_ratio(e.stress, inv_sigma_t[type], inv_tau_s[type]);
   out[3] = e.N;
-  out[4] = e.Mmax;
-  out[5] = e.V;
+  out[4] = e.stress.Mmax;
+  out[5] = e.stress.V;
   out[6] = e.T;
   return 1;
 }

@@ -253,28 +253,66 @@ TEST(BeamLaw, Cantilever2D)
   }
 }
 
-// Failure at exactly the strength in each pure mode; never in pure compression.
+// Failure at exactly the strength in each pure mode; never in pure compression. The loads are
+// end moments on a bond along x whose section height axis b1 is z: M along y bends the height
+// plane (M_h), M along z the width plane (M_w).
 TEST(BeamFailure, ExactlyAtStrengthInEachPureMode)
 {
-  const double st = 1.0e6, ts = 0.5e6;
+  const double st = 1.0e6, ts = 0.5e6, invL = 1.0 / L;
+  const Vec3 b1{0.0, 0.0, 1.0};
   for (int shape = 0; shape < 2; shape++) {
     const Section s = shape == 0 ? circle_section(R, NU) : rect_section(0.8, 0.3, NU);
+    const StressFactors f = stress_factors(s);
+    const bool iso = shape == 0;
+    auto ratio = [&](double N, Vec3 M1, Vec3 M2, double T) {
+      BeamLoads3 l;
+      l.N = N;
+      l.M1 = M1;
+      l.M2 = M2;
+      l.T = T;
+      return failure_ratio(beam_stress_3d(l, b1, invL, f, iso), 1.0 / st, 1.0 / ts);
+    };
     // pure tension N = sigma_t A
-    EXPECT_NEAR(failure_ratio(fibre_stress(st * s.A, 0, 0, s), 0.0, st, ts), 1.0, 1e-14);
-    // pure bending about each axis: M = sigma_t I / c
-    EXPECT_NEAR(failure_ratio(fibre_stress(0, st * s.I_h / s.c_h, 0, s), 0.0, st, ts), 1.0, 1e-14);
-    EXPECT_NEAR(failure_ratio(fibre_stress(0, 0, st * s.I_w / s.c_w, s), 0.0, st, ts), 1.0, 1e-14);
-    // pure transverse shear V = tau_s A / alpha, pure torsion T = tau_s J / c_t
-    EXPECT_NEAR(failure_ratio(0.0, shear_stress(ts * s.A / s.alpha_s, 0, s), st, ts), 1.0, 1e-14);
-    EXPECT_NEAR(failure_ratio(0.0, shear_stress(0, ts * s.J / s.c_t, s), st, ts), 1.0, 1e-14);
-    // just below: no failure
-    EXPECT_LT(failure_ratio(fibre_stress(0.999999 * st * s.A, 0, 0, s), 0.0, st, ts), 1.0);
+    EXPECT_NEAR(ratio(st * s.A, Vec3{}, Vec3{}, 0.0), 1.0, 1e-14);
+    // pure bending (equal and opposite end moments, so V = 0) about each axis: M = sigma_t I / c
+    const double mh = st * s.I_h / s.c_h, mw = st * s.I_w / s.c_w;
+    EXPECT_NEAR(ratio(0.0, Vec3{0, mh, 0}, Vec3{0, -mh, 0}, 0.0), 1.0, 1e-14);
+    if (!iso) {
+      EXPECT_NEAR(ratio(0.0, Vec3{0, 0, mw}, Vec3{0, 0, -mw}, 0.0), 1.0, 1e-14);
+    }
+    // transverse shear V = |M1 + M2|/L = tau_s A / alpha (moments small enough not to bend it
+    // to failure), pure torsion T = tau_s J / c_t
+    const double V = ts * s.A / s.alpha_s;
+    EXPECT_NEAR(ratio(0.0, Vec3{0, 0.5 * V * L, 0}, Vec3{0, 0.5 * V * L, 0}, 0.0),
+                std::max(1.0, 0.5 * V * L * f.h / st), 1e-12);
+    EXPECT_NEAR(ratio(0.0, Vec3{}, Vec3{}, ts * s.J / s.c_t), 1.0, 1e-14);
+    // just below: no failure, and the break test agrees
+    EXPECT_FALSE(beam_breaks(ratio(0.999999 * st * s.A, Vec3{}, Vec3{}, 0.0)));
+    EXPECT_TRUE(beam_breaks(ratio(st * s.A, Vec3{}, Vec3{}, 0.0)));
     // pure compression of any size never fails
     for (double N : {-1.0, -st * s.A, -1e6 * st * s.A})
-      EXPECT_LT(failure_ratio(fibre_stress(N, 0, 0, s), shear_stress(0, 0, s), st, ts), 1.0);
+      EXPECT_FALSE(beam_breaks(ratio(N, Vec3{}, Vec3{}, 0.0)));
   }
+  // a circle bends alike in every direction: sigma = |M| R / I
   const Section c = circle_section(R, NU);
-  EXPECT_DOUBLE_EQ(fibre_stress_circle(1.0, 2.0, c), fibre_stress(1.0, 2.0, 0.0, c));
+  BeamLoads3 l;
+  l.M1 = Vec3{0.0, 3.0, 4.0};
+  l.M2 = -1.0 * l.M1;
+  EXPECT_NEAR(beam_stress_3d(l, b1, invL, stress_factors(c), true).sigma, 5.0 * R / c.I_h, 1e-9);
+}
+
+// 2D: in-plane bending and shear, no torsion
+TEST(BeamFailure, TwoDimensionalStress)
+{
+  const Section s = rect_section(1.0, 0.5, NU);
+  BeamLoads2 l;
+  l.N = 10.0;
+  l.M1 = 2.0;
+  l.M2 = -3.0;
+  const BeamStress st = beam_stress_2d(l, 1.0 / L, stress_factors(s));
+  EXPECT_NEAR(st.sigma, 10.0 / s.A + 3.0 * s.c_h / s.I_h, 1e-9);
+  EXPECT_NEAR(st.tau, s.alpha_s * (1.0 / L) / s.A, 1e-12);
+  EXPECT_DOUBLE_EQ(st.Mmax, 3.0);
 }
 
 // Pure compression through the full bond law: the fibre stress is negative.
@@ -284,7 +322,7 @@ TEST(BeamFailure, CompressedBondHasNoTensileFibre)
   const BeamKinematics3 kin = b.kin(Vec3{0.9 * L, 0, 0}, Quat{}, Quat{});
   const BeamLoads3 l = beam_loads_3d(kin, BeamRates3{}, b.k, b.c, L, true);
   EXPECT_LT(l.N, 0.0);
-  EXPECT_LT(fibre_stress_circle(l.N, norm(l.M1), b.sec), 0.0);
+  EXPECT_LT(beam_stress_3d(l, kin.b1, kin.invL, stress_factors(b.sec), true).sigma, 0.0);
 }
 
 // Stability: two masses on a spring, omega^2 = k (1/m1 + 1/m2); the damped limit follows
