@@ -18,6 +18,10 @@ namespace icedem {
 // R* = r1 r2 / (r1 + r2): effective radius of two touching spheres (Johnson 1985, eq. 4.7)
 inline double effective_radius(double r1, double r2) { return r1 * r2 / (r1 + r2); }
 
+// 1 + 1/k = 3.5: omega^2 of the tangential mode over k_t/m* for solid spheres (I = k m r^2, the
+// sphere's k = 2/5 is the smallest the integrators use): 1/m + r^2/I = (1 + 1/k)/m per sphere
+static constexpr double kTangentialModeFactor = 1.0 + 1.0 / kSphereInertia;
+
 // m* = m1 m2 / (m1 + m2): reduced mass of the two-body normal oscillator
 inline double effective_mass(double m1, double m2) { return m1 * m2 / (m1 + m2); }
 

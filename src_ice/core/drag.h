@@ -112,6 +112,20 @@ inline double implicit_drag(double v0, double fo, double gsum, double ssum, doub
   return ssum - gsum * v1;
 }
 
+// gamma = rho_w C_h S_wet |du_h|: skin-drag rate of the ice-ocean stress tau = rho_w C_h |du| du
+// on the wetted surface, parallel to the water surface (du_h: the horizontal relative velocity)
+inline double skin_drag_rate(double rho, double ch, double wetted, double du_h)
+{
+  return rho * ch * wetted * du_h;
+}
+
+// gamma = 0.5 rho_w C_r S_wet L^3 |omega|: rate of the rotational drag torque T = -gamma omega, a
+// quadratic drag 0.5 rho_w C_r (omega L)^2 on the wetted surface at lever arm L
+inline double rotational_drag_rate(double rho, double cr, double wetted, double lever, double omega_abs)
+{
+  return 0.5 * rho * cr * wetted * lever * lever * lever * omega_abs;
+}
+
 }    // namespace icedem
 
 #endif

@@ -301,11 +301,11 @@ void BondIceBeam::init_style()
                "owners of a bond must see it break");
 
   dim3 = (domain->dimension == 3) ? 1 : 0;
-  if (inertia_kind < 0) inertia_factor = dim3 ? 0.4 : 0.5;
-  else inertia_factor = (inertia_kind == 0) ? 0.4 : 0.5;
+  if (inertia_kind < 0) inertia_factor = dim3 ? icedem::kSphereInertia : icedem::kDiscInertia;
+  else inertia_factor = (inertia_kind == 0) ? icedem::kSphereInertia : icedem::kDiscInertia;
   // the integrator's disc keyword is not visible here: without keyword inertia, the time-step check
   // takes the smaller, sphere inertia, which bounds the step under either integrator
-  dt_inertia_factor = inertia_kind < 0 ? 0.4 : inertia_factor;
+  dt_inertia_factor = inertia_kind < 0 ? icedem::kSphereInertia : inertia_factor;
 
   damp_flag = 0;
   iso_all = 1;

@@ -309,7 +309,7 @@ void FixIceDrag::apply_terms(bool setup)
         double n2 = 0.0;
         for (int k = 0; k < ncomp; k++)
           if (k != axis) n2 += (p.u[k] - vi[k]) * (p.u[k] - vi[k]);
-        const double gamma = p.rho * p.ch * wetted() * std::sqrt(n2);
+        const double gamma = icedem::skin_drag_rate(p.rho, p.ch, wetted(), std::sqrt(n2));
         for (int k = 0; k < ncomp; k++)
           if (k != axis) {
             gsum[k] += gamma;
@@ -335,8 +335,8 @@ void FixIceDrag::apply_terms(bool setup)
         double w2 = 0.0;
         for (int k = k0; k < 3; k++) w2 += wi[k] * wi[k];
         const double lever = COLUMN ? icedem::column_lever_arm(dimension, footprint) : r;
-        const double gamma = 0.5 * p.rho * p.cr * wetted() * lever * lever * lever * std::sqrt(w2);
-        const double dt_over_i = dt_kick * ftm2v / (0.4 * m * r * r);
+        const double gamma = icedem::rotational_drag_rate(p.rho, p.cr, wetted(), lever, std::sqrt(w2));
+        const double dt_over_i = dt_kick * ftm2v / (icedem::kSphereInertia * m * r * r);
         if (gamma > 0.0)
           for (int k = k0; k < 3; k++) {
             const double td = icedem::implicit_drag(wi[k], torque[i][k], gamma, 0.0, dt_over_i);

@@ -4,6 +4,8 @@
 
 #include "fix_ice_guard.h"
 
+#include "core/constants.h"
+
 #include "atom.h"
 #include "comm.h"
 #include "compute.h"
@@ -163,7 +165,7 @@ void FixIceGuard::init()
       error->all(FLERR, "{} {}: with newton on, the kinetic-energy check needs ghost velocities: use "
                  "'comm_modify vel yes', or 'newton off', or the keyword 'ke no'", STYLE, id);
     const int use_disc = disc < 0 ? (domain->dimension == 2) : disc;
-    inertia = use_disc ? 0.5 : 0.4;
+    inertia = use_disc ? icedem::kDiscInertia : icedem::kSphereInertia;
 
     drivenbit = 0;
     if (driven_mode == DRIVEN_GROUP) {

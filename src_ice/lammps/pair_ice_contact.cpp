@@ -381,7 +381,8 @@ void PairIceContact::check_time_step()
       const double kt = kn * icedem::tangential_stiffness_ratio(nu[i][j]);
       const double dt_n = icedem::contact_critical_step(kn / meff, icedem::dashpot(zeta[i][j], kn, meff) / meff);
       const double dt_t =
-          icedem::contact_critical_step(3.5 * kt / meff, 3.5 * icedem::dashpot(zeta[i][j], kt, meff) / meff);
+          icedem::contact_critical_step(icedem::kTangentialModeFactor * kt / meff,
+                                        icedem::kTangentialModeFactor * icedem::dashpot(zeta[i][j], kt, meff) / meff);
       const double dtc = std::min(dt_n, dt_t);
       if (dtc < worst) {
         worst = dtc;
