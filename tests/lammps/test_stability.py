@@ -1,0 +1,311 @@
+"""The stability suite: stiff, thin, thick, fast, mixed and extreme scenes, every one run with
+``fix ice/guard`` on.
+
+Each case either runs stably (no error, no NaN, no lost atom, energy bounded by what was put in,
+and its physics within a stated tolerance) or stops at once with an error that names the limit
+it broke: a style's own time-step check (docs/compute_ice_timestep.md, docs/pair_ice_contact.md,
+docs/pair_ice_floe.md, docs/fix_ice_buoyancy.md) or one of fix ice/guard's causes
+(docs/fix_ice_guard.md).
+
+Time steps are always fractions of the limit that the style itself reports (compute
+ice/timestep for ice/beam, the limit named in the error message of the others), so the suite
+holds every style to its own bound.
+
+**The energy bound of a stable step.** For one linear mode of frequency omega, velocity Verlet
+conserves exactly H~ = v^2/2 + omega^2 x^2 (1 - W^2/4)/2, W = omega dt, so the energy measured at
+full steps, E = v^2/2 + omega^2 x^2/2, stays within H~ <= E <= H~/(1 - W^2/4): it may swing by the
+factor 1/(1 - W^2/4), and never more. Summed over the modes of a lattice (each with W at most the
+largest, W_max), the total energy never exceeds E_0/(1 - W_max^2/4). Dashpots only remove energy
+from that shadow energy. At a fraction f of the undamped limit 2/omega_max, W_max <= 2f, so the
+bound is E_0/(1 - f^2): 1.33 at f = 0.5, 5.3 at f = 0.9. Steps above the limit grow exponentially
+(the amplification of the fastest mode at 1.1x is 2.4 per step), so that bound is passed by orders
+of magnitude within a few dozen steps. Where the damped limit is stricter, W_max is smaller, and
+the bound is tighter than stated (it is kept as the stated tolerance).
+"""
+
+import math
+import re
+
+import numpy as np
+import pytest
+
+from conftest import lammps_error
+from contact_util import header, sphere_mass
+from float_util import cap_volume
+from scipy.optimize import brentq
+
+GUARD = "fix guard all ice/guard every 1 overlap/every 1"
+GUARD_STOP = re.compile(r"Fix ice/guard guard: step (\d+)[^:]*: (.*)")
+ZETAS = [0.0, 0.5, 0.9]
+
+
+def shadow_bound(f):
+    """The largest factor by which a linear lattice's energy can swing at f times 2/omega_max."""
+    return 1.0 / (1.0 - f * f)
+
+
+# ---- the scenes of the time-step matrix: one per style, built at a given step -----------------
+
+def beam_chain(zeta, dt, dtcheck="yes", n=10, E=1e9, radii=None):
+    """n bonded spheres (r = 0.5 m, 1 m apart, E = 1 GPa, unbreakable) with small irregular
+    transverse velocities: every bond mode (axial, shear, bending, torsion) is excited. With
+    ``radii`` (a list), the spheres have those radii and touch."""
+    radii = radii or [0.5] * n
+    xs = [0.0]
+    for k in range(1, n):
+        xs.append(xs[-1] + radii[k - 1] + radii[k])
+    atoms = "".join(f"create_atoms 1 single {x!r} 0 0\n" for x in xs)
+    sizes = "".join(f"set atom {k + 1} diameter {2 * r!r}\n" for k, r in enumerate(radii))
+    lo, hi = min(radii), max(radii)
+    return f"""units si
+dimension 3
+boundary f f f
+atom_style bpm/sphere
+atom_modify map array
+newton on off
+comm_modify vel yes
+region box block -5 {xs[-1] + 5} -8 8 -8 8
+create_box 1 box bond/types 1 extra/bond/per/atom 2 extra/special/per/atom 4
+{atoms}{sizes}set type 1 density 900
+pair_style zero {2.2 * hi}
+pair_coeff * *
+special_bonds lj 0 1 1 coul 0 1 1
+bond_style ice/beam break no dtcheck {dtcheck}
+bond_coeff 1 {E} 0.3 1e12 1e12 {zeta}
+create_bonds many all all 1 {0.9 * 2 * lo} {1.1 * 2 * hi}
+special_bonds lj 1 1 1 coul 1 1 1
+fix integrate all nve/bpm/sphere
+variable vz atom 0.01*sin(3.7*id)
+variable vy atom 0.01*cos(1.3*id)
+velocity all set 0 v_vy v_vz
+compute erot all erotate/sphere
+compute kt all ke
+variable energy equal pe+c_kt+c_erot
+{GUARD}
+timestep {dt!r}
+"""
+
+
+def contact_row(zeta, dt, dtcheck="yes", E=1e7, n=6, mu=0.3):
+    """One sphere (r = 0.5 m) at 0.5 m/s into n-1 at rest, 0.5 m off the row's axis, so that
+    friction and spin take part: a cascade of n-1 oblique impacts."""
+    atoms = "create_atoms 1 single 0 0.25 0\n" + "".join(
+        f"create_atoms 1 single {1.013 + k} 0 0\n" for k in range(n - 1))
+    return header(box="-5 30 -5 5 -5 5") + f"""{atoms}
+set type 1 diameter 1.0
+set type 1 density 900
+group a id 1
+pair_style ice/contact dtcheck {dtcheck}
+pair_coeff 1 1 {E} 0.3 {mu} 0 {zeta}
+neighbor 0.05 bin
+neigh_modify every 1 delay 0 check yes
+fix 1 all nve/sphere
+velocity a set 0.5 0 0
+compute erot all erotate/sphere
+compute kt all ke
+variable energy equal pe+c_kt+c_erot
+{GUARD}
+timestep {dt!r}
+"""
+
+
+def floe_row(zeta, dt, dtcheck="yes", n=4):
+    """One floe (r = 2 m, h = 1 m, 0.1 m/s) into n-1 floes at rest, in a plan view: the contacts
+    stay intact (peak force 2.4e4 N, K_Ic h^1.5 = 1e5 N)."""
+    atoms = "create_atoms 1 single 0 0 0\n" + "".join(
+        f"create_atoms 1 single {4.02 + 4.0 * k} 0 0\n" for k in range(n - 1))
+    return header(dimension=2, boundary="f f p", box="-20 40 -20 20 -0.5 0.5") + f"""
+fix th all property/atom d_thickness ghost yes
+{atoms}set type 1 diameter 4.0
+set type 1 density/disc 900
+set type 1 d_thickness 1.0
+group a id 1
+pair_style ice/floe rho_w 1025 rho_i 900 g 9.81 dtcheck {dtcheck}
+pair_coeff 1 1 1e7 0.3 0.3 1e5 {zeta}
+neighbor 0.1 bin
+neigh_modify every 1 delay 0 check yes
+fix 1 all nve/sphere disc
+fix 2 all enforce2d
+velocity a set 0.1 0 0
+compute erot all erotate/sphere
+compute kt all ke
+variable energy equal pe+c_kt+c_erot
+{GUARD}
+timestep {dt!r}
+"""
+
+
+R_HEAVE = 0.5
+M_HEAVE = sphere_mass(R_HEAVE)
+OMEGA_HEAVE = math.sqrt(1025 * 9.81 * math.pi * R_HEAVE ** 2 / M_HEAVE)
+Z0_HEAVE = 0.2
+# the floating draft: rho_w V_cap(h*) = rho_i V
+H_STAR = brentq(lambda h: 1025 * cap_volume(R_HEAVE, h) - M_HEAVE, 0.0, 2 * R_HEAVE, xtol=1e-15)
+# the energy at rest there (gravity m g z + buoyancy rho_w g pi (r h^3/3 - h^4/12)), subtracted so that
+# the heave's energy is measured from its minimum
+E_REST_HEAVE = (M_HEAVE * 9.81 * (R_HEAVE - H_STAR)
+                + 1025 * 9.81 * math.pi * (R_HEAVE * H_STAR ** 3 / 3 - H_STAR ** 4 / 12))
+
+
+def heave_cd(zeta):
+    """Form-drag coefficient whose linearised damping ratio at the starting heave speed
+    omega*z0 is zeta: Gamma = rho_w Cd A omega z0 / 2 = 2 zeta m omega, A = pi r^2. The heave has no
+    linear dashpot; its only damping is the quadratic drag of fix ice/drag."""
+    return 4 * M_HEAVE * zeta / (1025 * math.pi * R_HEAVE ** 2 * Z0_HEAVE)
+
+
+def heave(zeta, dt, dtcheck="yes", z0=Z0_HEAVE):
+    """A floating sphere (r = 0.5 m) released Z0 above its floating position, with gravity,
+    buoyancy and drag (fix_modify energy on, so pe holds the gravity and buoyancy potentials)."""
+    return header(box="-5 5 -5 5 -40 40") + f"""
+create_atoms 1 single 0 0 {R_HEAVE - H_STAR + z0!r}
+set type 1 diameter {2 * R_HEAVE}
+set type 1 density 900
+fix 1 all nve/sphere
+fix g all gravity 9.81 vector 0 0 -1
+fix_modify g energy yes
+fix b all ice/buoyancy 1025 0.0 dtcheck {dtcheck}
+fix_modify b energy yes
+fix d all ice/drag 1025 {heave_cd(zeta)!r} 0.0
+compute erot all erotate/sphere
+compute kt all ke
+variable energy equal pe+c_kt+c_erot-{E_REST_HEAVE!r}
+{GUARD}
+timestep {dt!r}
+"""
+
+
+SCENES = {"ice/beam": beam_chain, "ice/contact": contact_row, "ice/floe": floe_row, "ice/buoyancy": heave}
+ERRORS = {"ice/beam": "exceeds the critical time step", "ice/contact": "exceeds the critical contact step",
+          "ice/floe": "exceeds the critical contact step", "ice/buoyancy": "exceeds the critical heave step"}
+
+
+def reported_limit(make_lmp, style, zeta):
+    """The critical step the style reports for its scene."""
+    scene = SCENES[style]
+    if style == "ice/beam":
+        lmp = make_lmp()
+        lmp.commands_string(scene(zeta, 1e-9) + "compute dtc all ice/timestep\nrun 0\n")
+        return lmp.extract_compute("dtc", 0, 0)
+    msg = lammps_error(make_lmp(), scene(zeta, 1e3) + "run 0\n")
+    found = re.search(ERRORS[style] + r" ([0-9.eE+-]+) \(ratio", msg)
+    assert found, msg
+    return float(found.group(1))
+
+
+def energies(lmp, steps, sample=1):
+    """Total energy (kinetic, rotational, pair, bond, fix potentials) at the start and every
+    ``sample`` steps; raises the LAMMPS error if the run is stopped."""
+    lmp.command("run 0")
+    e = [lmp.extract_variable("energy")]
+    for _ in range(steps // sample):
+        lmp.command(f"run {sample} pre no post no")
+        e.append(lmp.extract_variable("energy"))
+    return np.array(e)
+
+
+# steps of each scene: 3000 steps for the chain (many periods of its fastest modes), and for the
+# others long enough for the whole cascade (contacts), or for dozens of heave periods, at any factor
+def steps_of(style, dt):
+    return {"ice/beam": 3000, "ice/contact": int(1.0 / dt), "ice/floe": int(20 / dt),
+            "ice/buoyancy": int(120 / dt)}[style]
+
+
+# What happens above the limit with the style's check off ('dtcheck no'), as measured on these
+# scenes (a control: it shows what the check prevents):
+#   guard:CAUSE - fix ice/guard stops the run with that cause;
+#   bounded     - the run completes and its energy never exceeds 2 E_0 (the style's bound is
+#                 conservative there: the measured onsets are 1.2-1.45x for the chain and the
+#                 undamped contacts, > 3x for damped contacts; the quadratic drag widens the heave
+#                 limit, docs/fix_ice_buoyancy.md);
+#   gains       - the run completes with its energy grown past 2 E_0 (the limit is real), and
+#                 nothing stops it: the heave's energy comes in through the buoyancy force, which
+#                 the guard counts as external work; the undamped floe impact gains it in a burst
+#                 of 3 steps, over before the guard's energy check arms (see
+#                 test_guard_catches_an_energy_burst_of_one_contact).
+UNCHECKED = {
+    ("ice/beam", 0.0): ("bounded", "guard:runaway"),
+    ("ice/beam", 0.5): ("bounded", "guard:runaway"),
+    ("ice/beam", 0.9): ("bounded", "guard:runaway"),
+    ("ice/contact", 0.0): ("bounded", "guard:left the box"),
+    ("ice/contact", 0.5): ("bounded", "bounded"),
+    ("ice/contact", 0.9): ("bounded", "bounded"),
+    ("ice/floe", 0.0): ("bounded", "gains"),
+    ("ice/floe", 0.5): ("bounded", "bounded"),
+    ("ice/floe", 0.9): ("bounded", "bounded"),
+    ("ice/buoyancy", 0.0): ("guard:left the box", "gains"),
+    ("ice/buoyancy", 0.5): ("bounded", "gains"),
+    ("ice/buoyancy", 0.9): ("bounded", "gains"),
+}
+GUARD_CAUSES = {"runaway": "runaway kinetic energy", "left the box": "has left the box"}
+
+
+@pytest.mark.parametrize("factor", [0.5, 0.9, 1.1, 2.0])
+@pytest.mark.parametrize("zeta", ZETAS)
+@pytest.mark.parametrize("style", list(SCENES))
+def test_time_step_matrix(make_lmp, style, zeta, factor):
+    """Each style's scene at a factor of the critical step the style reports for it, damping
+    ratio zeta (for the heave, whose only damping is the quadratic drag, zeta is its linearised
+    ratio at the starting heave speed).
+
+    At 0.5x and 0.9x, with the check and the guard on: the run completes, and its energy (kinetic,
+    rotational, stored, the gravity and buoyancy potentials) never exceeds E_0/(1 - f^2), the
+    largest swing of a stable velocity-Verlet lattice (module docstring); nothing does work on
+    these scenes, so E_0 is all that was put in. Damped (zeta > 0), more than a tenth of E_0 is
+    dissipated by the end (the dashpots or the drag act), and the contact styles never exceed E_0
+    at all (to round-off): their limit includes the dashpot's first-step condition, under which no
+    impact gains energy (docs/pair_ice_contact.md).
+
+    At 1.1x and 2x: the style refuses the step at the setup of the run, with an error that names
+    its limit and the ratio; with its check off, the outcome of UNCHECKED is asserted."""
+    limit = reported_limit(make_lmp, style, zeta)
+    dt = factor * limit
+    scene = SCENES[style]
+    steps = steps_of(style, dt)
+    sample = 10 if style == "ice/beam" else 1
+    if factor < 1:
+        lmp = make_lmp()
+        lmp.commands_string(scene(zeta, dt))
+        e = energies(lmp, steps, sample)
+        assert lmp.get_thermo("step") == steps
+        assert e[0] > 0 and np.all(np.isfinite(e))
+        assert e.max() <= e[0] * shadow_bound(factor), (e.max() / e[0], shadow_bound(factor))
+        if zeta > 0:
+            assert e[-1] < 0.9 * e[0], e[-1] / e[0]
+            if style in ("ice/contact", "ice/floe"):
+                assert e.max() <= e[0] * (1 + 1e-12), e.max() / e[0] - 1
+        return
+    msg = lammps_error(make_lmp(), scene(zeta, dt) + "run 1\n")
+    assert ERRORS[style] in msg and f"(ratio {factor:.4f})" in msg, msg
+    assert "dtcheck no" in msg, msg
+    outcome = UNCHECKED[(style, zeta)][0 if factor < 1.5 else 1]
+    lmp = make_lmp()
+    lmp.commands_string(scene(zeta, dt, dtcheck="no"))
+    if outcome.startswith("guard:"):
+        with pytest.raises(Exception) as err:
+            energies(lmp, steps, sample)
+        m = GUARD_STOP.search(str(err.value))
+        assert m and GUARD_CAUSES[outcome[6:]] in m.group(2), str(err.value)
+        assert int(m.group(1)) < steps
+        return
+    e = energies(lmp, steps, sample)
+    assert lmp.get_thermo("step") == steps and np.all(np.isfinite(e))
+    if outcome == "bounded":
+        assert e.max() <= 2 * e[0], e.max() / e[0]
+    else:
+        assert e.max() > 2 * e[0], e.max() / e[0]
+
+
+@pytest.mark.xfail(strict=True, reason="fix ice/guard arms its energy balance only after it has "
+                   "seen the growth, so a gain completed within a few steps is never balanced")
+def test_guard_catches_an_energy_burst_of_one_contact(make_lmp):
+    """The undamped floe row at 2x its contact limit, check off: the first impact multiplies the
+    kinetic energy by about 20 within 3 steps, with no external work and no stored energy to
+    release (all of the gain unexplained), and then the floes coast. That is criterion (a) and
+    (b) of the runaway check, relative to the step before the impact: the guard should stop it."""
+    limit = reported_limit(make_lmp, "ice/floe", 0.0)
+    lmp = make_lmp()
+    lmp.commands_string(floe_row(0.0, 2 * limit, dtcheck="no"))
+    with pytest.raises(Exception) as err:
+        energies(lmp, 200)
+    assert "runaway kinetic energy" in str(err.value)
