@@ -56,7 +56,8 @@ def beam_chain(zeta, dt, dtcheck="yes", n=10, E=1e9, radii=None):
         xs.append(xs[-1] + radii[k - 1] + radii[k])
     atoms = "".join(f"create_atoms 1 single {x!r} 0 0\n" for x in xs)
     sizes = "".join(f"set atom {k + 1} diameter {2 * r!r}\n" for k, r in enumerate(radii))
-    lo, hi = min(radii), max(radii)
+    gaps = [radii[k] + radii[k + 1] for k in range(n - 1)]
+    hi = max(radii)
     return f"""units si
 dimension 3
 boundary f f f
@@ -72,7 +73,7 @@ pair_coeff * *
 special_bonds lj 0 1 1 coul 0 1 1
 bond_style ice/beam break no dtcheck {dtcheck}
 bond_coeff 1 {E} 0.3 1e12 1e12 {zeta}
-create_bonds many all all 1 {0.9 * 2 * lo} {1.1 * 2 * hi}
+create_bonds many all all 1 {0.9 * min(gaps)!r} {1.01 * max(gaps)!r}
 special_bonds lj 1 1 1 coul 1 1 1
 fix integrate all nve/bpm/sphere
 variable vz atom 0.01*sin(3.7*id)
@@ -86,10 +87,10 @@ timestep {dt!r}
 """
 
 
-def contact_row(zeta, dt, dtcheck="yes", E=1e7, n=6, mu=0.3):
-    """One sphere (r = 0.5 m) at 0.5 m/s into n-1 at rest, 0.5 m off the row's axis, so that
+def contact_row(zeta, dt, dtcheck="yes", E=1e7, n=6, mu=0.3, offset=0.25):
+    """One sphere (r = 0.5 m) at 0.5 m/s into n-1 at rest, 0.25 m off the row's axis, so that
     friction and spin take part: a cascade of n-1 oblique impacts."""
-    atoms = "create_atoms 1 single 0 0.25 0\n" + "".join(
+    atoms = f"create_atoms 1 single 0 {offset} 0\n" + "".join(
         f"create_atoms 1 single {1.013 + k} 0 0\n" for k in range(n - 1))
     return header(box="-5 30 -5 5 -5 5") + f"""{atoms}
 set type 1 diameter 1.0
@@ -180,14 +181,14 @@ ERRORS = {"ice/beam": "exceeds the critical time step", "ice/contact": "exceeds 
           "ice/floe": "exceeds the critical contact step", "ice/buoyancy": "exceeds the critical heave step"}
 
 
-def reported_limit(make_lmp, style, zeta):
+def reported_limit(make_lmp, style, zeta, **kw):
     """The critical step the style reports for its scene."""
     scene = SCENES[style]
     if style == "ice/beam":
         lmp = make_lmp()
-        lmp.commands_string(scene(zeta, 1e-9) + "compute dtc all ice/timestep\nrun 0\n")
+        lmp.commands_string(scene(zeta, 1e-9, **kw) + "compute dtc all ice/timestep\nrun 0\n")
         return lmp.extract_compute("dtc", 0, 0)
-    msg = lammps_error(make_lmp(), scene(zeta, 1e3) + "run 0\n")
+    msg = lammps_error(make_lmp(), scene(zeta, 1e3, **kw) + "run 0\n")
     found = re.search(ERRORS[style] + r" ([0-9.eE+-]+) \(ratio", msg)
     assert found, msg
     return float(found.group(1))
@@ -218,6 +219,8 @@ def steps_of(style, dt):
 #                 conservative there: the measured onsets are 1.2-1.45x for the chain and the
 #                 undamped contacts, > 3x for damped contacts; the quadratic drag widens the heave
 #                 limit, docs/fix_ice_buoyancy.md);
+# (the undamped heave at 1.1x heaves until it leaves the box through its floor, which the guard
+# stops;)
 #   gains       - the run completes with its energy grown past 2 E_0 (the limit is real), and
 #                 nothing stops it: the heave's energy comes in through the buoyancy force, which
 #                 the guard counts as external work; the undamped floe impact gains it in a burst
@@ -309,3 +312,131 @@ def test_guard_catches_an_energy_burst_of_one_contact(make_lmp):
     with pytest.raises(Exception) as err:
         energies(lmp, 200)
     assert "runaway kinetic energy" in str(err.value)
+
+
+def assert_stable(lmp, steps, sample=1, factor=0.5):
+    """Run, and check what every stable case must show: all steps done (no guard stop, no
+    style error), finite energies, never above the shadow bound of the step's factor."""
+    e = energies(lmp, steps, sample)
+    assert lmp.get_thermo("step") == steps
+    assert np.all(np.isfinite(e)) and e[0] > 0
+    assert e.max() <= e[0] * shadow_bound(factor), (e.max() / e[0], shadow_bound(factor))
+    return e
+
+
+# ---- stiff ice: 9 GPa --------------------------------------------------------------------------
+
+def test_beams_at_9_gpa(make_lmp):
+    """The chain with E = 9 GPa at 0.9x its limit, zeta = 0.5: stable (energy within the shadow
+    bound, dissipating), and its reported limit is 1/3 of the 1 GPa chain's: every bond rate
+    (stiffness and dashpot) scales with sqrt(E) at a fixed zeta, so the bound scales as 1/sqrt(E),
+    to round-off."""
+    soft = reported_limit(make_lmp, "ice/beam", 0.5)
+    stiff = reported_limit(make_lmp, "ice/beam", 0.5, E=9e9)
+    assert stiff == pytest.approx(soft / 3, rel=1e-9)
+    lmp = make_lmp()
+    lmp.commands_string(beam_chain(0.5, 0.9 * stiff, E=9e9))
+    e = assert_stable(lmp, 3000, 10, 0.9)
+    assert e[-1] < 0.9 * e[0]
+
+
+def restitution(zeta):
+    return math.exp(-math.pi * zeta / math.sqrt(1 - zeta * zeta))
+
+
+@pytest.mark.parametrize("zeta", [0.0, 0.5])
+def test_contacts_at_9_gpa(make_lmp, zeta):
+    """Two spheres head-on with E = 9 GPa, at 0.9x the reported contact step (about 18 steps per
+    contact at zeta = 0.5): stable, and over 4 onset phases the mean restitution is within 0.05
+    of exp(-pi zeta/sqrt(1 - zeta^2)), the bound the contact test of the accepted step holds at
+    10 MPa (docs/pair_ice_contact.md): the law and its limit are scale-free in E."""
+    limit = reported_limit(make_lmp, "ice/contact", zeta, E=9e9, n=2, offset=0.0)
+    dt = 0.9 * limit
+    e = []
+    for phase in (0.1, 0.35, 0.6, 0.85):
+        text = contact_row(zeta, dt, E=9e9, n=2, offset=0.0).replace(
+            "create_atoms 1 single 1.013 0 0", f"create_atoms 1 single {1.0 + (5 + phase) * 0.5 * dt!r} 0 0")
+        lmp = make_lmp()
+        lmp.commands_string(text)
+        assert_stable(lmp, int(0.02 / dt), 1, 0.9)
+        v = lmp.numpy.extract_atom("v")
+        e.append((v[1, 0] - v[0, 0]) / 0.5)
+    assert abs(np.mean(e) - restitution(zeta)) < 0.05, e
+
+
+# ---- thin and thick ice ------------------------------------------------------------------------
+
+def floating_strip(h, dt=None, n=8, E=1e9):
+    """A strip of n particles, one plate cell each (a = h square cells, so the bonds have the
+    section of the plate, rect a x h, and the particles' radius is h/2), with the plate's mass
+    rho_i h a^2, floating as columns of height h (buoyancy and drag), released 0.05 of the draft
+    above its rest height: its swing stays within the linear band of the column (0 < immersion < h)."""
+    a = h
+    mass = 900 * h * a * a
+    draft = h * 900 / 1025
+    z_rest = h / 2 - draft
+    atoms = "".join(f"create_atoms 1 single {k * a!r} 0 {z_rest + 0.05 * draft!r}\n" for k in range(n))
+    box = f"{-3 * a} {(n + 3) * a} {-3 * a} {3 * a} {-5 * h} {5 * h}"
+    return f"""units si
+dimension 3
+boundary f f f
+atom_style bpm/sphere
+atom_modify map array
+newton on off
+comm_modify vel yes
+region box block {box}
+create_box 1 box bond/types 1 extra/bond/per/atom 2 extra/special/per/atom 4
+{atoms}set type 1 diameter {a!r}
+set type 1 mass {mass!r}
+pair_style zero {1.5 * a!r}
+pair_coeff * *
+special_bonds lj 0 1 1 coul 0 1 1
+bond_style ice/beam break yes
+bond_coeff 1 {E} 0.3 1e6 1e6 0.1 section rect {a!r} {h!r}
+create_bonds many all all 1 {0.9 * a!r} {1.1 * a!r}
+special_bonds lj 1 1 1 coul 1 1 1
+fix integrate all nve/bpm/sphere
+fix g all gravity 9.81 vector 0 0 -1
+fix b all ice/buoyancy 1025 0.0 shape column {h!r} 900
+fix d all ice/drag 1025 1.0 0.0 shape column {h!r} 900
+fix breaks all ice/beam/breaks
+compute dtc all ice/timestep
+{GUARD}
+timestep {dt if dt else 1e-12!r}
+""", z_rest
+
+
+@pytest.mark.parametrize("h", [0.05, 10.0])
+def test_thin_and_thick_floating_ice(make_lmp, h):
+    """A strip of 0.05 m and of 10 m ice (1 GPa, cells as long as the ice is thick), released
+    above its rest height, at half the smaller of the bonds' and the heave's limits: it heaves at
+    omega^2 = rho_w g/(rho_i h) (the half-periods between crossings of the rest height within 2 %:
+    the discrete frequency differs by (omega dt)^2/24 < 1e-3, and the quadratic drag shifts it by
+    far less than its 1/t decay would need to reach 2 %), the amplitude decays, every
+    particle heaves alike (to 1e-6 h: a uniform strip has no bending to excite), and no bond
+    breaks; the guard stays silent throughout."""
+    text, z_rest = floating_strip(h)
+    lmp = make_lmp()
+    lmp.commands_string(text + "run 0\n")
+    heave_limit = 2 / math.sqrt(1025 * 9.81 / (900 * h))
+    dt = 0.5 * min(lmp.extract_compute("dtc", 0, 0), heave_limit)
+    omega = math.sqrt(1025 * 9.81 / (900 * h))
+    period = 2 * math.pi / omega
+    lmp = make_lmp()
+    text, _ = floating_strip(h, dt)
+    lmp.commands_string(text + "variable z equal z[1]\nvariable spread equal bound(all,zmax)-bound(all,zmin)\n"
+                        "run 0\n")
+    every = max(1, int(period / dt / 200))
+    z, spread = [], 0.0
+    for _ in range(int(3.2 * period / dt / every)):
+        lmp.command(f"run {every} pre no post no")
+        z.append(lmp.extract_variable("z") - z_rest)
+        spread = max(spread, lmp.extract_variable("spread"))
+    z = np.array(z)
+    t = every * dt * np.arange(1, len(z) + 1)
+    crossings = np.diff(t[:-1][np.sign(z[:-1]) != np.sign(z[1:])])
+    assert len(crossings) >= 4
+    assert np.all(np.abs(crossings / (period / 2) - 1) < 0.02), crossings / (period / 2)
+    assert np.abs(z[len(z) // 2:]).max() < np.abs(z).max()
+    assert spread < 1e-6 * h
+    assert lmp.extract_fix("breaks", 0, 0) == 0
