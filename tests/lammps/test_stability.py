@@ -440,3 +440,149 @@ def test_thin_and_thick_floating_ice(make_lmp, h):
     assert np.abs(z[len(z) // 2:]).max() < np.abs(z).max()
     assert spread < 1e-6 * h
     assert lmp.extract_fix("breaks", 0, 0) == 0
+
+
+# ---- pushes at 2 m/s ---------------------------------------------------------------------------
+
+def pushed(target, zeta=0.5, dt=None):
+    """A sphere (r = 0.5 m) moved at 2 m/s by fix move into a target: 'block', one free sphere
+    1.05 m ahead; 'chain', a chain of 10 bonded, breakable spheres across its path, hit at its
+    middle. Contacts: E = 10 MPa, no plastic cap (so the guard checks their overlap bound)."""
+    if target == "block":
+        atoms = "create_atoms 1 single 1.05 0 0\n"
+        bonds = "pair_style ice/contact\n"
+    else:
+        atoms = "".join(f"create_atoms 1 single {k - 4.5!r} 1.05 0\n" for k in range(10))
+        bonds = ""
+    text = f"""units si
+dimension 3
+boundary f f f
+atom_style bpm/sphere
+atom_modify map array
+newton off off
+comm_modify vel yes
+region box block -12 40 -12 40 -8 8
+create_box 1 box bond/types 1 extra/bond/per/atom 4 extra/special/per/atom 8
+create_atoms 1 single 0 0 0
+{atoms}set type 1 diameter 1.0
+set type 1 density 900
+group pusher id 1
+group free subtract all pusher
+pair_style ice/contact
+pair_coeff 1 1 1e7 0.3 0.3 0 {zeta}
+neighbor 0.3 bin
+special_bonds lj 0 1 1 coul 0 1 1
+bond_style ice/beam break yes
+bond_coeff 1 1e8 0.3 2e5 2e5 {zeta}
+"""
+    if target == "chain":
+        text += "create_bonds many free free 1 0.9 1.1\n"
+    direction = "2.0 0 0" if target == "block" else "0 2.0 0"
+    text += f"""special_bonds lj 1 1 1 coul 1 1 1
+neigh_modify every 1 delay 0 check yes
+fix m pusher move linear {direction}
+fix integrate free nve/bpm/sphere
+fix breaks all ice/beam/breaks
+compute kt free ke
+compute erot free erotate/sphere
+compute p free momentum
+variable energy equal pe+c_kt+c_erot
+{GUARD}
+timestep {dt if dt else 1e-9!r}
+"""
+    return text
+
+
+def test_block_pushed_at_2_m_s(make_lmp):
+    """A free block hit by a pusher at V = 2 m/s (prescribed motion: the relative coordinate has
+    the block's mass m, and the dashpot, 2 zeta sqrt(k m*) with m* = m/2, is a damping ratio
+    zeta/sqrt(2) for it), at 0.25 of the contact limit: the block leaves at V(1 + e) with e the
+    restitution at that ratio, within 0.05 (the accuracy of the accepted step); the guard, with the
+    pusher's work as input and the elastic overlap bound, stays silent."""
+    zeta = 0.5
+    msg = lammps_error(make_lmp(), pushed("block", zeta, 1e3) + "run 0\n")
+    limit = float(re.search(r"critical contact step ([0-9.eE+-]+)", msg).group(1))
+    lmp = make_lmp()
+    lmp.commands_string(pushed("block", zeta, 0.25 * limit))
+    steps = int(0.5 / (0.25 * limit))
+    lmp.command(f"run {steps}")
+    assert lmp.get_thermo("step") == steps
+    v = lmp.numpy.extract_atom("v")[1, 0]
+    assert abs(v / 2.0 - 1 - restitution(zeta / math.sqrt(2))) < 0.05, v
+    assert lmp.extract_fix("guard", 0, 1, 0) < 1.0     # the largest overlap, of the radius
+
+
+def test_chain_pushed_at_2_m_s(make_lmp):
+    """A pusher at V = 2 m/s into the middle of a free bonded chain, at 0.25 of the smaller of
+    the bond and contact limits: the chain bends and bonds break; the guard stays silent. Energy
+    budget: the pusher is the only force from outside, so the work it does is V times the momentum
+    it gave the chain, and the chain's energy (kinetic, rotational, bond and contact) never
+    exceeds it by more than the shadow swing 1/(1 - 0.25^2) - 1 = 6.7 %."""
+    lmp = make_lmp()
+    lmp.commands_string(pushed("chain") + "compute dtc all ice/timestep\nrun 0\n")
+    beam = lmp.extract_compute("dtc", 0, 0)
+    msg = lammps_error(make_lmp(), pushed("chain", dt=1e3) + "run 0\n")
+    contact = float(re.search(r"critical contact step ([0-9.eE+-]+)", msg).group(1))
+    dt = 0.25 * min(beam, contact)
+    lmp = make_lmp()
+    lmp.commands_string(pushed("chain", dt=dt) + "run 0\n")
+    worst = 0.0
+    for _ in range(int(0.6 / dt / 20)):
+        lmp.command("run 20 pre no post no")
+        work = 2.0 * lmp.extract_compute("p", 0, 1)[1]
+        worst = max(worst, lmp.extract_variable("energy") - shadow_bound(0.25) * work)
+    assert lmp.extract_fix("breaks", 0, 0) > 0
+    assert work > 0 and worst <= 0, (worst, work)
+
+
+# ---- mixed radii -------------------------------------------------------------------------------
+
+def test_radii_mixed_10_to_1_in_contact(make_lmp):
+    """A big sphere (r = 0.5 m, 0.5 m/s) into a small one (r = 0.05 m, a thousandth of its
+    mass) resting against another big one, zeta = 0.5, at 0.9 of the limit the style reports for
+    the two types (stiffest pair, lightest atoms): stable, momentum conserved to round-off (the
+    pair forces are equal and opposite), the energy never above its start (the damped contact
+    limit, as in the matrix), and no overlap beyond the elastic bound (the guard checks it every
+    step)."""
+    text = header(box="-5 20 -5 5 -5 5", ntypes=2) + """create_atoms 1 single 0 0 0
+create_atoms 2 single 0.56 0 0
+create_atoms 1 single 1.1 0 0
+set type 1 diameter 1.0
+set type 2 diameter 0.1
+set group all density 900
+group a id 1
+pair_style ice/contact dtcheck {dtcheck}
+pair_coeff * * 1e7 0.3 0.3 0 0.5
+neighbor 0.05 bin
+neigh_modify every 1 delay 0 check yes
+fix 1 all nve/sphere
+velocity a set 0.5 0 0
+compute erot all erotate/sphere
+compute kt all ke
+compute p all momentum
+variable energy equal pe+c_kt+c_erot
+""" + GUARD + "\ntimestep {dt}\n"
+    msg = lammps_error(make_lmp(), text.format(dtcheck="yes", dt=1e3) + "run 0\n")
+    limit = float(re.search(r"critical contact step ([0-9.eE+-]+) \(ratio [0-9.]+\) of types (\d) (\d)", msg).group(1))
+    assert "of types 2 2" in msg or "of types 1 2" in msg, msg    # the small spheres set it
+    lmp = make_lmp()
+    lmp.commands_string(text.format(dtcheck="yes", dt=0.9 * limit))
+    p0 = 0.5 * sphere_mass(0.5)
+    e = energies(lmp, int(1.0 / (0.9 * limit)))
+    assert np.all(np.isfinite(e)) and e.max() <= e[0] * (1 + 1e-12)
+    p = lmp.extract_compute("p", 0, 1)
+    assert p[0] == pytest.approx(p0, rel=1e-10) and abs(p[1]) < 1e-10 * p0
+    assert lmp.numpy.extract_atom("v")[2, 0] > 0.1      # the push went through the small sphere
+
+
+def test_radii_mixed_10_to_1_bonded(make_lmp):
+    """A chain alternating r = 0.5 m and 0.05 m, at 0.9 of its reported limit (set by the small
+    particles' inertia), zeta = 0.5: stable within the shadow bound, and dissipating (over these
+    3000 short steps the big particles' slow modes lose little, so only a loss is asserted)."""
+    radii = [0.5, 0.05] * 5
+    limit = reported_limit(make_lmp, "ice/beam", 0.5, radii=radii)
+    assert limit < reported_limit(make_lmp, "ice/beam", 0.5) / 10
+    lmp = make_lmp()
+    lmp.commands_string(beam_chain(0.5, 0.9 * limit, radii=radii))
+    e = assert_stable(lmp, 3000, 10, 0.9)
+    assert e[-1] < e[0]
