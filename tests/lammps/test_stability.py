@@ -586,3 +586,78 @@ def test_radii_mixed_10_to_1_bonded(make_lmp):
     lmp.commands_string(beam_chain(0.5, 0.9 * limit, radii=radii))
     e = assert_stable(lmp, 3000, 10, 0.9)
     assert e[-1] < e[0]
+
+
+# ---- in the air, under water, and very high drag ----------------------------------------------
+
+def one_sphere(z, vx=0.0, cd=1.0, air="air 1.3 1.0 0 0 0", rho=900, gravity=True, dt=0.01):
+    """One sphere (r = 0.5 m) at height z over the water level 0, with buoyancy and drag."""
+    grav = "fix g all gravity 9.81 vector 0 0 -1\n" if gravity else ""
+    return header(box="-500 500 -50 50 -60 60") + f"""create_atoms 1 single 0 0 {z!r}
+set type 1 diameter 1.0
+set type 1 density {rho!r}
+velocity all set {vx!r} 0 0
+fix 1 all nve/sphere
+{grav}fix b all ice/buoyancy 1025 0.0 g 9.81
+fix d all ice/drag 1025 {cd!r} 0.0 {air}
+{GUARD}
+timestep {dt!r}
+"""
+
+
+def test_fully_airborne_with_air_drag(make_lmp):
+    """A sphere falling from 50 m through air (rho_a = 1.3, Cd_a = 1) for 2 s, at 0.02 of its heave
+    limit: no buoyancy (force and wetted count 0), and its speed follows v_t tanh(g t/v_t),
+    v_t = sqrt(2 m g/(rho_a Cd_a pi r^2)), to 1e-3 relative: the drag lowers the speed by 1.3 %
+    of the free fall here, and the scheme's error on that correction is of order dt/t = 0.5 %
+    of it."""
+    lmp = make_lmp()
+    lmp.commands_string(one_sphere(50.0, dt=0.01) + "run 200\n")
+    vt = math.sqrt(2 * M_HEAVE * 9.81 / (1.3 * math.pi * 0.25))
+    v = -lmp.numpy.extract_atom("v")[0, 2]
+    assert v == pytest.approx(vt * math.tanh(9.81 * 2.0 / vt), rel=1e-3)
+    assert abs(v - 9.81 * 2.0) > 0.01 * v             # the drag acted
+    assert lmp.extract_fix("b", 0, 1, 0) == 0.0 and lmp.extract_fix("b", 0, 1, 2) == 0.0
+
+
+def test_fully_submerged_rises_to_terminal_speed(make_lmp):
+    """A sphere released 20 m under water, dt = 0.1 s (0.2 of its heave limit): the buoyant force
+    is rho_w g V exactly (fully submerged), and it rises to the terminal speed
+    sqrt(2 (rho_w - rho_i) V g/(rho_w Cd pi r^2)) monotonically, never above it (the implicit drag
+    is a weighted mean with the current: no overshoot, to round-off), reaching it within 1e-6
+    after 10 s (11 time constants: tanh(11) = 1 - 5e-10)."""
+    lmp = make_lmp()
+    lmp.commands_string(one_sphere(-20.0, dt=0.1, air="") + "run 0\n")
+    volume = 4 / 3 * math.pi * 0.125
+    assert lmp.extract_fix("b", 0, 1, 0) == pytest.approx(1025 * 9.81 * volume, rel=1e-14)
+    vt = math.sqrt(2 * (1025 - 900) * volume * 9.81 / (1025 * 1.0 * math.pi * 0.25))
+    v = []
+    for _ in range(100):
+        lmp.command("run 1 pre no post no")
+        v.append(lmp.numpy.extract_atom("v")[0, 2])
+    v = np.array(v)
+    assert np.all(np.diff(v) >= 0) and v.max() <= vt * (1 + 1e-12)
+    assert v[-1] == pytest.approx(vt, rel=1e-6)
+
+
+@pytest.mark.parametrize("current", [0.0, 1.0])
+def test_very_high_drag_at_a_large_step(make_lmp, current):
+    """A neutrally buoyant sphere under water (gravity and buoyancy cancel) coasting at 5 m/s
+    with Cd = 1e4, at dt = 0.2 s (0.4 of its heave limit): the drag's relaxation time
+    m/(c |du|) is 4e-5 s, 5000 times shorter than the step, where explicit drag would diverge.
+    The implicit update stays monotone: the speed moves towards the current (0 or 1 m/s against
+    the motion) at every step and never passes it, to round-off; after 40 steps it is within
+    0.05 m/s of the current (1 % of the start), and the sphere stays submerged."""
+    rho = 1025.0
+    text = one_sphere(-5.0, vx=5.0, cd=1e4, air="", rho=rho, dt=0.2)
+    text = text.replace(f"ice/drag 1025 {1e4!r} 0.0 ", f"ice/drag 1025 {1e4!r} 0.0 current {-current!r} 0 0")
+    lmp = make_lmp()
+    lmp.commands_string(text + "run 0\n")
+    v = []
+    for _ in range(40):
+        lmp.command("run 1 pre no post no")
+        v.append(lmp.numpy.extract_atom("v")[0, 0])
+    v = np.array(v)
+    assert np.all(np.diff(v) <= 1e-12) and v.min() >= -current - 1e-12, v
+    assert abs(v[-1] + current) < 0.01 * 5.0 + 1e-9 * current, v[-1]
+    assert lmp.numpy.extract_atom("x")[0, 2] < -0.5
