@@ -661,3 +661,46 @@ def test_very_high_drag_at_a_large_step(make_lmp, current):
     assert np.all(np.diff(v) <= 1e-12) and v.min() >= -current - 1e-12, v
     assert abs(v[-1] + current) < 0.01 * 5.0 + 1e-9 * current, v[-1]
     assert lmp.numpy.extract_atom("x")[0, 2] < -0.5
+
+
+# ---- breaking ----------------------------------------------------------------------------------
+
+@pytest.mark.parametrize("zeta", [0.0, 0.5])
+def test_bond_over_stretched_in_one_step(make_lmp, zeta):
+    """Two bonded spheres (1 GPa, sigma_t = 1 MPa: it breaks at a stretch of 1 mm), one of them
+    given 200 m/s along the bond at 0.5 of the bond limit: the first step stretches the bond by
+    about 50 mm, fifty times its breaking stretch. It breaks within two steps, nothing becomes
+    NaN, the guard stays silent, and the energy never exceeds the kinetic energy put in, times the
+    shadow bound at 0.5 (a bond that breaks gives back at most what it stored)."""
+    text = beam_chain(zeta, 1e-9, n=2).replace("bond_style ice/beam break no", "bond_style ice/beam break yes")
+    text = text.replace("bond_coeff 1 1000000000.0 0.3 1e12 1e12", "bond_coeff 1 1000000000.0 0.3 1e6 1e6")
+    text = text.replace("velocity all set 0 v_vy v_vz", "group two id 2\nvelocity two set 200 0 0")
+    text += "fix breaks all ice/beam/breaks\ncompute dtc all ice/timestep\n"
+    lmp = make_lmp()     # the limit of the intact bond, at rest
+    lmp.commands_string(text.replace("velocity two set 200 0 0", "") + "run 0\n")
+    dt = 0.5 * lmp.extract_compute("dtc", 0, 0)
+    assert dt < 1.0
+    lmp = make_lmp()
+    lmp.commands_string(text.replace("timestep 1e-09", f"timestep {dt!r}"))
+    e = energies(lmp, 2)
+    assert lmp.extract_fix("breaks", 0, 0) == 1
+    e = np.concatenate([e, energies(lmp, 20)])
+    assert np.all(np.isfinite(e)) and e.max() <= e[0] * shadow_bound(0.5), e.max() / e[0]
+    assert np.all(np.isfinite(lmp.numpy.extract_atom("v")))
+
+
+def test_zero_damping_with_breaking(make_lmp):
+    """A bonded 3x2x2 block (golden scene, zeta = 0, strengths that some bonds reach), moving and
+    spinning irregularly, at 0.5 of its bond limit: bonds break, nothing becomes NaN, the guard
+    stays silent, and without any damping the energy still never exceeds the shadow bound of its
+    start (breaking only removes stored energy)."""
+    from golden import beam_case
+    text = beam_case(3, "break yes", "1e8 0.3 1.4e5 1.4e5 0.0", scale=0.3, spin=1.0)["deck"]
+    text += ("fix breaks all ice/beam/breaks\ncompute dtc all ice/timestep\ncompute erot all erotate/sphere\n"
+             "compute kt all ke\nvariable energy equal pe+c_kt+c_erot\n" + GUARD + "\n")
+    msg = lammps_error(make_lmp(), text + "timestep 1e3\nrun 0\n")
+    dt = 0.5 * float(re.search(r"critical time step ([0-9.eE+-]+)", msg).group(1))
+    lmp = make_lmp()
+    lmp.commands_string(text + f"timestep {dt!r}\n")
+    assert_stable(lmp, 2000, 10, 0.5)
+    assert lmp.extract_fix("breaks", 0, 0) > 0
