@@ -1,5 +1,5 @@
 """pair_style ice/contact and ice/floe keep every keyword through write_restart / read_restart,
-without re-issuing pair_style (DESIGN.md §6 item 3).
+without re-issuing pair_style (docs/design.md, "Continued runs and restarts").
 
 Each scene runs once straight and once through a restart file read back in a fresh instance; the
 two must end bit for bit alike (one rank, the same arithmetic, except where a rebuilt neighbour list sums contacts in another
