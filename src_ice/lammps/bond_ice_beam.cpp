@@ -14,6 +14,7 @@
 #include "fix_ice_store.h"
 #include "fix_ice_velocities.h"
 #include "ice_cite.h"
+#include "ice_dispatch.h"
 #include "ice_param.h"
 
 #include "atom.h"
@@ -704,17 +705,6 @@ template <int DIM3, int BREAK, int DAMP, int EVFLAG> ICEDEM_TARGET_AVX2 void Bon
   eval_body<DIM3, BREAK, DAMP, EVFLAG>(eflag);
 }
 
-template <int DIM3, int BREAK, int DAMP> void BondIceBeam::pick(bool avx2)
-{
-  if (avx2) {
-    kernel[0] = &BondIceBeam::eval_avx2<DIM3, BREAK, DAMP, 0>;
-    kernel[1] = &BondIceBeam::eval_avx2<DIM3, BREAK, DAMP, 1>;
-  } else {
-    kernel[0] = &BondIceBeam::eval<DIM3, BREAK, DAMP, 0>;
-    kernel[1] = &BondIceBeam::eval<DIM3, BREAK, DAMP, 1>;
-  }
-}
-
 void BondIceBeam::select_kernel()
 {
   // AVX2+FMA only where every rank has it: both owners of a bond must round alike
@@ -730,13 +720,13 @@ void BondIceBeam::select_kernel()
     utils::logmesg(lmp, "Bond style ice/beam: {} loop, break {}, damping {}, {} build\n", dim3 ? "3D" : "2D",
                    break_flag ? "yes" : "no", damp_flag ? "on" : "off", v ? "AVX2+FMA" : "baseline");
   last_choice = choice;
-  if (dim3) {
-    if (break_flag) damp_flag ? pick<1, 1, 1>(v) : pick<1, 1, 0>(v);
-    else damp_flag ? pick<1, 0, 1>(v) : pick<1, 0, 0>(v);
-  } else {
-    if (break_flag) damp_flag ? pick<0, 1, 1>(v) : pick<0, 1, 0>(v);
-    else damp_flag ? pick<0, 0, 1>(v) : pick<0, 0, 0>(v);
-  }
+  // [evflag]: the loop with and without energy and virial tallies
+  for (int ev = 0; ev < 2; ev++)
+    kernel[ev] = ice_dispatch<5>(choice * 2 + ev, [](auto I) {
+      constexpr int b = decltype(I)::value;
+      return ice_bit<1>(b) ? &BondIceBeam::eval_avx2<ice_bit<4>(b), ice_bit<3>(b), ice_bit<2>(b), ice_bit<0>(b)>
+                           : &BondIceBeam::eval<ice_bit<4>(b), ice_bit<3>(b), ice_bit<2>(b), ice_bit<0>(b)>;
+    });
 }
 
 template <int DIM3, int BREAK, int DAMP, int EVFLAG>

@@ -112,7 +112,6 @@ class BondIceBeam : public Bond {
   template <int DIM3, int BREAK, int DAMP, int EVFLAG> void eval(int eflag);
   template <int DIM3, int BREAK, int DAMP, int EVFLAG> void eval_avx2(int eflag);
   template <int DIM3, int BREAK, int DAMP, int EVFLAG> void eval_body(int eflag);
-  template <int DIM3, int BREAK, int DAMP> void pick(bool avx2);
   void select_kernel();
   void (BondIceBeam::*kernel[2])(int) = {nullptr, nullptr};    // [evflag]: the loop chosen at init
 };

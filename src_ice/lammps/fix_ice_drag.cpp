@@ -6,6 +6,7 @@
 
 #include "fix_ice_velocities.h"
 #include "ice_cite.h"
+#include "ice_dispatch.h"
 
 #include "fix_ice_buoyancy.h"
 
@@ -143,7 +144,10 @@ void FixIceDrag::init()
 
   // the shape and the optional terms are chosen here, once: a scene pays only for what it enables
   const int flags = (air ? 4 : 0) + (skin ? 2 : 0) + (rotational ? 1 : 0);
-  apply = shape.is_column() ? select<true>(flags) : select<false>(flags);
+  apply = ice_dispatch<4>((shape.is_column() ? 8 : 0) + flags, [](auto I) {
+    constexpr int b = decltype(I)::value;
+    return &FixIceDrag::apply_terms<ice_bit<3>(b), ice_bit<2>(b), ice_bit<1>(b), ice_bit<0>(b)>;
+  });
 
   velocities = dynamic_cast<FixIceVelocities *>(modify->get_fix_by_id(FixIceVelocities::ID));
   if (!velocities)
@@ -180,16 +184,6 @@ void FixIceDrag::check_shape_matches_buoyancy()
                  "atoms; give both fixes the same shape", STYLE, id, shape.describe(lmp), fix->id,
                  buoy->particle_shape().describe(lmp));
   }
-}
-
-template <bool COLUMN> FixIceDrag::ApplyFn FixIceDrag::select(int flags)
-{
-  static constexpr ApplyFn table[8] = {
-      &FixIceDrag::apply_terms<COLUMN, false, false, false>, &FixIceDrag::apply_terms<COLUMN, false, false, true>,
-      &FixIceDrag::apply_terms<COLUMN, false, true, false>,  &FixIceDrag::apply_terms<COLUMN, false, true, true>,
-      &FixIceDrag::apply_terms<COLUMN, true, false, false>,  &FixIceDrag::apply_terms<COLUMN, true, false, true>,
-      &FixIceDrag::apply_terms<COLUMN, true, true, false>,   &FixIceDrag::apply_terms<COLUMN, true, true, true>};
-  return table[flags];
 }
 
 FixIceDrag::Params FixIceDrag::evaluate() const

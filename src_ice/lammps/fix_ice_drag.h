@@ -43,7 +43,6 @@ class FixIceDrag : public Fix {
   Params evaluate() const;
   template <bool COLUMN, bool AIR, bool SKIN, bool ROT> void apply_terms(bool setup);
   using ApplyFn = void (FixIceDrag::*)(bool);
-  template <bool COLUMN> static ApplyFn select(int flags);
   ApplyFn apply = nullptr;
   void check_shape_matches_buoyancy();
 

@@ -7,6 +7,7 @@
 
 #include "contact_history.h"
 #include "ice_cite.h"
+#include "ice_dispatch.h"
 #include "ice_param.h"
 #include "core/block_contact.h"
 #include "core/contact.h"
@@ -319,16 +320,10 @@ void PairIceContact::init_style()
   history->init(maxpartner, instance_suffix());
 
   // the code path is chosen here, once: disabled features cost nothing per pair
-  static const EvalFn table[16] = {
-      &PairIceContact::eval<0, 0, 0, 0>, &PairIceContact::eval<0, 0, 0, 1>,
-      &PairIceContact::eval<0, 0, 1, 0>, &PairIceContact::eval<0, 0, 1, 1>,
-      &PairIceContact::eval<0, 1, 0, 0>, &PairIceContact::eval<0, 1, 0, 1>,
-      &PairIceContact::eval<0, 1, 1, 0>, &PairIceContact::eval<0, 1, 1, 1>,
-      &PairIceContact::eval<1, 0, 0, 0>, &PairIceContact::eval<1, 0, 0, 1>,
-      &PairIceContact::eval<1, 0, 1, 0>, &PairIceContact::eval<1, 0, 1, 1>,
-      &PairIceContact::eval<1, 1, 0, 0>, &PairIceContact::eval<1, 1, 0, 1>,
-      &PairIceContact::eval<1, 1, 1, 0>, &PairIceContact::eval<1, 1, 1, 1>};
-  evalfn = table[friction * 8 + plastic * 4 + rolling * 2 + bonds_active];
+  evalfn = ice_dispatch<4>(friction * 8 + plastic * 4 + rolling * 2 + bonds_active, [](auto I) {
+    constexpr int b = decltype(I)::value;
+    return &PairIceContact::eval<ice_bit<3>(b), ice_bit<2>(b), ice_bit<1>(b), ice_bit<0>(b)>;
+  });
   law_features = friction * 4 + plastic * 2 + rolling;
 }
 

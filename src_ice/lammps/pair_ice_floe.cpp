@@ -6,6 +6,7 @@
 
 #include "contact_history.h"
 #include "ice_cite.h"
+#include "ice_dispatch.h"
 #include "ice_param.h"
 #include "core/contact.h"
 #include "core/floe_contact.h"
@@ -123,16 +124,10 @@ void PairIceFloe::init_style()
   if (ridging) check_ridging_integrator();
 
   const int heal = heal_tau > 0.0 ? 1 : 0;
-  static const FloeEvalFn table[16] = {
-      &PairIceFloe::eval_floe<0, 0, 0, 0>, &PairIceFloe::eval_floe<0, 0, 0, 1>,
-      &PairIceFloe::eval_floe<0, 0, 1, 0>, &PairIceFloe::eval_floe<0, 0, 1, 1>,
-      &PairIceFloe::eval_floe<0, 1, 0, 0>, &PairIceFloe::eval_floe<0, 1, 0, 1>,
-      &PairIceFloe::eval_floe<0, 1, 1, 0>, &PairIceFloe::eval_floe<0, 1, 1, 1>,
-      &PairIceFloe::eval_floe<1, 0, 0, 0>, &PairIceFloe::eval_floe<1, 0, 0, 1>,
-      &PairIceFloe::eval_floe<1, 0, 1, 0>, &PairIceFloe::eval_floe<1, 0, 1, 1>,
-      &PairIceFloe::eval_floe<1, 1, 0, 0>, &PairIceFloe::eval_floe<1, 1, 0, 1>,
-      &PairIceFloe::eval_floe<1, 1, 1, 0>, &PairIceFloe::eval_floe<1, 1, 1, 1>};
-  floe_evalfn = table[friction * 8 + ridging * 4 + heal * 2 + bonds_active];
+  floe_evalfn = ice_dispatch<4>(friction * 8 + ridging * 4 + heal * 2 + bonds_active, [](auto I) {
+    constexpr int b = decltype(I)::value;
+    return &PairIceFloe::eval_floe<ice_bit<3>(b), ice_bit<2>(b), ice_bit<1>(b), ice_bit<0>(b)>;
+  });
   law_features = friction * 2 + heal;
 }
 
