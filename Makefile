@@ -65,7 +65,9 @@ clean:
 
 # --- The cluster path (docs/install.md): LAMMPS from source with Open MPI, the plugin built
 # against its install through find_package(LAMMPS), and the MPI tests run on it.
-#   make cluster-lammps   download, build and install LAMMPS into $(CLUSTER)/lammps (reused)
+#   make cluster-lammps   download, build and install LAMMPS into $(CLUSTER)/lammps, and its
+#                         Python module with mpi4py on the same Open MPI into the venv
+#                         $(CLUSTER)/lammps-python (both reused)
 #   make test-cluster     the plugin against that install, then tests/cluster and every
 #                         mpirun-only test of tests/lammps and tests/decks on it
 # CLUSTER_KSPACE=1 adds KSPACE with FFTW3.
@@ -73,15 +75,19 @@ clean:
 CLUSTER ?= $(CURDIR)/build-cluster
 CLUSTER_KSPACE ?= 0
 CLUSTER_PREFIX ?= $(CLUSTER)/lammps$(if $(filter 1,$(CLUSTER_KSPACE)),-kspace)
+CLUSTER_PYTHON_VENV ?= $(CLUSTER_PREFIX)-python
 CLUSTER_MPIRUN ?= mpirun.openmpi
 CLUSTER_PYTEST_ARGS ?=
 
 cluster-lammps:
 	ICEDEM_CLUSTER_DIR=$(CLUSTER) ICEDEM_CLUSTER_PREFIX=$(CLUSTER_PREFIX) \
 	  ICEDEM_CLUSTER_KSPACE=$(CLUSTER_KSPACE) JOBS=$(JOBS) scripts/cluster/build-lammps.sh
+	ICEDEM_CLUSTER_DIR=$(CLUSTER) PYTHON=$(PYTHON) \
+	  scripts/cluster/build-python.sh $(CLUSTER_PREFIX) $(CLUSTER_PYTHON_VENV)
 
 test-cluster: build cluster-lammps
 	JOBS=$(JOBS) scripts/cluster/build-plugin.sh $(CLUSTER_PREFIX) $(CLUSTER_PREFIX)-plugin
 	PYTHONPATH=$(CURDIR)/tests/cluster ICEDEM_CLUSTER=1 ICEDEM_LMP=$(CLUSTER_PREFIX)/bin/lmp ICEDEM_MPIRUN=$(CLUSTER_MPIRUN) \
 	  ICEDEM_BUILD=$(CLUSTER_PREFIX)-plugin ICEDEM_WHEEL_BUILD=$(BUILD) \
+	  ICEDEM_CLUSTER_PYTHON=$(CLUSTER_PYTHON_VENV)/bin/python \
 	  $(ICE_PY) -m pytest -q -rs -n $(JOBS) -p cluster_plugin tests/cluster $(wildcard tests/lammps tests/decks) $(CLUSTER_PYTEST_ARGS)

@@ -1,8 +1,9 @@
 """Helpers of tests/cluster: run a deck on the cluster build or on the wheel build, read dumps.
 
 ``make test-cluster`` exports the cluster build's environment (ICEDEM_LMP, ICEDEM_MPIRUN,
-ICEDEM_BUILD) and the wheel plugin build's directory (ICEDEM_WHEEL_BUILD); the wheel run
-drops the first three, so scripts/lmp-ice falls back to the venv's lmp and MPICH.
+ICEDEM_BUILD), the python of the cluster build's venv (ICEDEM_CLUSTER_PYTHON) and the wheel
+plugin build's directory (ICEDEM_WHEEL_BUILD); the wheel run drops the first three, so
+scripts/lmp-ice and scripts/python-ice fall back to the venv's lmp, python and MPICH.
 """
 
 import os
@@ -14,6 +15,7 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
 LMP_ICE = ROOT / "scripts" / "lmp-ice"
+PYTHON_ICE = ROOT / "scripts" / "python-ice"
 
 if not os.environ.get("ICEDEM_CLUSTER"):
     pytest.skip("the cluster build is tested by 'make test-cluster'", allow_module_level=True)
@@ -22,14 +24,25 @@ CLUSTER_LMP = Path(os.environ["ICEDEM_LMP"])
 CLUSTER_PLUGIN = Path(os.environ["ICEDEM_BUILD"])
 CLUSTER_PREFIX = CLUSTER_LMP.parent.parent
 WHEEL_PLUGIN = Path(os.environ.get("ICEDEM_WHEEL_BUILD", ROOT / "build"))
+# the venv of the cluster build's lammps module and mpi4py (scripts/cluster/build-python.sh)
+CLUSTER_PYTHON = Path(os.environ.get("ICEDEM_CLUSTER_PYTHON",
+                                     f"{CLUSTER_PREFIX}-python/bin/python"))
 
 
 def cluster_env() -> dict:
     return dict(os.environ)
 
 
+def cluster_python_env() -> dict:
+    """The cluster environment with scripts/python-ice pointed at the cluster build's python."""
+    env = cluster_env()
+    env["ICEDEM_PYTHON"] = str(CLUSTER_PYTHON)
+    return env
+
+
 def wheel_env() -> dict:
-    drop = ("ICEDEM_LMP", "ICEDEM_MPIRUN", "ICEDEM_MPIRUN_FLAGS", "LAMMPS_PLUGIN_PATH")
+    drop = ("ICEDEM_LMP", "ICEDEM_MPIRUN", "ICEDEM_MPIRUN_FLAGS", "LAMMPS_PLUGIN_PATH",
+            "ICEDEM_PYTHON")
     env = {k: v for k, v in os.environ.items() if k not in drop}
     env["ICEDEM_BUILD"] = str(WHEEL_PLUGIN)
     return env
