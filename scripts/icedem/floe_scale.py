@@ -14,19 +14,18 @@ from __future__ import annotations
 
 import argparse
 import json
-import subprocess
 import sys
 import time
 from pathlib import Path
 
 import numpy as np
 
-from icedem import env
+from icedem import deck, env
 from icedem.analysis import field
 from icedem.analysis import fit as fitmod
 from icedem.plotting import pyplot, save_figure
 
-DECK = env.ROOT / "input_decks" / "floe_scale_2d" / "in.floe_scale_2d"
+DECK = deck.path("floe_scale_2d")
 DEFAULT_PARAMS = env.ROOT / "input_decks" / "two_floe_2d" / "results" / "full" / "kic_params.json"
 DEFAULT_KIC = 1.0e6
 #: Wall stress (N/m) taken as the onset of jamming: 10 kN/m, above the rattling of a loose
@@ -52,17 +51,7 @@ def resolve_kic(params_path=None, kic=None) -> float:
 
 
 def run(out, variables: dict, nprocs: int = 1) -> Path:
-    out = Path(out)
-    out.mkdir(parents=True, exist_ok=True)
-    cmd = [str(env.ROOT / "scripts" / "lmp-ice"), "-np", str(nprocs), "-nocite", "-in", str(DECK),
-           "-log", "log.lammps", "-screen", "none"]
-    for k, v in variables.items():
-        cmd += ["-var", k, str(v)]
-    proc = subprocess.run(cmd, cwd=out, capture_output=True, text=True)
-    if proc.returncode != 0:
-        log = (out / "log.lammps").read_text()[-2000:] if (out / "log.lammps").exists() else ""
-        raise RuntimeError(f"floe_scale_2d run in {out} failed:\n{proc.stderr[-1000:]}\n{log}")
-    return out
+    return deck.run(DECK, out, variables, nprocs).workdir
 
 
 def read_record(path) -> dict:
@@ -101,8 +90,7 @@ def analyse_run(wd: Path, bands: int = 10, from_step: int = 0) -> dict:
     """
     from icedem.analysis import readers
 
-    u = readers.dump_universe(wd / "data.initial", wd / "dump.lammpstrj")
-    frames = list(readers.frames(u, wd / "dump.lammpstrj"))
+    frames = list(readers.frames(readers.universe(wd / "dump.lammpstrj", wd / "initial.data")))
     steps = np.array([f["step"] for f in frames])
     k0 = int(np.nonzero(steps >= from_step)[0][0]) if np.any(steps >= from_step) else 0
     k0 = min(k0, len(frames) - 2)
@@ -212,14 +200,19 @@ def main(argv=None) -> int:
     parser = argparse.ArgumentParser(prog="python -m icedem.floe_scale",
                                      description=__doc__.split("\n\n")[0])
     parser.add_argument("--params", help="K_Ic parameter file (JSON from icedem.sweep)")
-    parser.add_argument("--kic", type=float, help="K_Ic value, instead of a parameter file")
-    parser.add_argument("--out", default="demo_output/floe_scale")
-    parser.add_argument("--np", type=int, default=1, dest="nprocs")
-    parser.add_argument("--bands", type=int, default=10)
-    parser.add_argument("--var", action="append", default=[], metavar="NAME=VALUE")
+    parser.add_argument("--kic", type=float,
+                        help="K_Ic instead of a parameter file (N m^-5/2, i.e. N/m per m^1.5)")
+    parser.add_argument("--out", default="demo_output/floe_scale",
+                        help="output directory (default demo_output/floe_scale)")
+    parser.add_argument("--np", type=int, default=1, dest="nprocs",
+                        help="MPI ranks per run (count, default 1)")
+    parser.add_argument("--bands", type=int, default=10,
+                        help="bands across the compression axis for the band index (count, default 10)")
+    parser.add_argument("--var", action="append", default=[], metavar="NAME=VALUE",
+                        help="any deck variable, e.g. --var nx=12 (repeatable)")
     parser.add_argument("--seeds", type=int, nargs="*",
-                        help="repeat the pair of runs for these seeds (metrics per seed and mean); "
-                             "figures from the first")
+                        help="repeat the runs for these random seeds (seeds; metrics per seed and "
+                             "their mean, figures from the first)")
     args = parser.parse_args(argv)
     try:
         kic = resolve_kic(args.params, args.kic)

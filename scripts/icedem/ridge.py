@@ -1,6 +1,7 @@
 """3D ridge-length study: run input_decks/ridge_3d for several ridge lengths and analyse it.
 
-After Muchow & Polojärvi (2024) and its ridge-length companion (../shared/references): the
+After Muchow & Polojärvi (2024) and its ridge-length companion study ("Discrete element simulations on
+pressure ridge formation: how the length-inclusion facilitates new research avenues"): the
 ridging force per ridge length F/L against the ice pushed δ, its standard deviation over a δ
 window (which grows as the ridge gets shorter), and how rubble particles come to rest and start
 moving again (MDAnalysis on the dumps).
@@ -13,7 +14,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import subprocess
 import sys
 import time
 import warnings
@@ -22,11 +22,10 @@ from pathlib import Path
 
 import numpy as np
 
-from icedem import env, lattice
+from icedem import deck, env, lattice
 from icedem.plotting import pyplot, save_figure
 
-DECK = env.ROOT / "input_decks" / "ridge_3d" / "in.ridge_3d"
-LMP_ICE = env.ROOT / "scripts" / "lmp-ice"
+DECK = deck.path("ridge_3d")
 
 # Sizes: sheet length in x, ice pushed, dump interval. "full" is the published setup
 # (100 m sheet, 60 m pushed); "reduced" keeps the physics and shortens the push.
@@ -63,20 +62,15 @@ def run_one(outdir: Path, length: float, size: str, nprocs: int = 1, params: Dec
     variables = dict(SIZES[size], L=length, h=params.h, a=params.a, E=params.E, nu=params.nu,
                      v=params.v, dt=params.dt, W=params.section_width(), outdir=".")
     variables.update(extra or {})
-    cmd = [str(LMP_ICE), "-np", str(nprocs), "-nocite", "-in", str(DECK), "-log", "log.lammps",
-           "-screen", "none"]
-    for key, value in variables.items():
-        cmd += ["-var", key, str(value)]
-    started = time.time()
-    proc = subprocess.run(cmd, cwd=outdir, capture_output=True, text=True)
+    result = deck.run(DECK, outdir, variables, nprocs, check=False)
     (outdir / "run.json").write_text(json.dumps(
         {"L": length, "size": size, "nprocs": nprocs, "variables": variables,
-         "wall_s": time.time() - started, "returncode": proc.returncode}, indent=1))
-    if proc.returncode != 0:
-        log = (outdir / "log.lammps").read_text() if (outdir / "log.lammps").exists() else ""
-        errors = [line for line in (log + proc.stdout + proc.stderr).splitlines() if "ERROR" in line]
+         "wall_s": result.wall_s, "returncode": result.returncode}, indent=1))
+    if result.failed:
+        errors = [line for line in (result.log + result.stdout + result.stderr).splitlines()
+                  if "ERROR" in line]
         raise RuntimeError(f"ridge_3d failed for L = {length} m in {outdir}: "
-                           f"{errors[-1] if errors else proc.stderr[-2000:]}")
+                           f"{errors[-1] if errors else result.stderr[-2000:]}")
     return outdir
 
 
@@ -218,20 +212,24 @@ def plot_rest_displacements(entry: dict, path: Path) -> None:
 
 
 def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(description="3D ridge-length study (input_decks/ridge_3d).")
+    parser = argparse.ArgumentParser(prog="python -m icedem.ridge",
+                                     description="3D ridge-length study (input_decks/ridge_3d).")
     sub = parser.add_subparsers(dest="command", required=True)
     run = sub.add_parser("run", help="run the deck for each ridge length, then analyse")
-    run.add_argument("--size", choices=sorted(SIZES), default="reduced")
+    run.add_argument("--size", choices=sorted(SIZES), default="reduced",
+                     help="scene size (default reduced; full: the published sheet)")
     run.add_argument("--lengths", type=float, nargs="+", default=[60.0, 30.0, 10.0],
-                     help="ridge lengths L in m (default: 60 30 10, as published)")
-    run.add_argument("--np", type=int, default=1, help="MPI ranks per run")
-    run.add_argument("--out", type=Path, default=env.ROOT / "out" / "ridge_3d")
+                     help="ridge lengths L (m; default 60 30 10, as published)")
+    run.add_argument("--np", type=int, default=1, help="MPI ranks per run (count, default 1)")
+    run.add_argument("--out", type=Path, default=env.ROOT / "out" / "ridge_3d",
+                     help="output directory, one subdirectory per length (default out/ridge_3d)")
     run.add_argument("--set", nargs=2, action="append", default=[], metavar=("VAR", "VALUE"),
                      help="override any deck variable, e.g. --set mu 0.3")
     ana = sub.add_parser("analyse", help="force statistics, rest/reactivation and plots of finished runs")
-    ana.add_argument("root", type=Path)
+    ana.add_argument("root", type=Path, help="output directory of 'run'")
     ana.add_argument("--window", type=float, nargs=2, default=None, metavar=("LO", "HI"),
-                     help="delta window for the force statistics (default: the second half of the push)")
+                     help="window of ice pushed for the force statistics (m; default the second "
+                          "half of the push)")
     args = parser.parse_args(argv)
 
     if args.command == "run":

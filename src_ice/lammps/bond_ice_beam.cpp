@@ -12,6 +12,8 @@
 #include "core/beam.h"
 #include "fix_ice_beam_breaks.h"
 #include "fix_ice_store.h"
+#include "ice_cite.h"
+#include "ice_param.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -28,6 +30,8 @@
 #include <string>
 
 using namespace LAMMPS_NS;
+
+static const char *const STYLE = "Bond style ice/beam";
 using icedem::Quat;
 using icedem::Vec3;
 
@@ -69,6 +73,8 @@ struct Eval {
 
 BondIceBeam::BondIceBeam(LAMMPS *_lmp) : Bond(_lmp)
 {
+  IceInput::require_si_units(lmp, STYLE);
+  IceCite::add(lmp, IceCite::BEAM);
   partial_flag = 1;    // broken bonds keep their slot with bond type 0; neighbor skips them
   writedata = 1;
   born_matrix_enable = 0;
@@ -128,19 +134,19 @@ void BondIceBeam::settings(int narg, char **arg)
     const std::string key = arg[iarg];
     if (key == "break") {
       need(1, "yes or no");
-      break_flag = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      break_flag = IceInput::logical(lmp, STYLE, "keyword break", arg[iarg + 1]);
       iarg += 2;
     } else if (key == "timoshenko") {
       need(1, "yes or no");
-      timoshenko_flag = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      timoshenko_flag = IceInput::logical(lmp, STYLE, "keyword timoshenko", arg[iarg + 1]);
       iarg += 2;
     } else if (key == "dtcheck") {
       need(1, "yes or no");
-      dtcheck_flag = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      dtcheck_flag = IceInput::logical(lmp, STYLE, "keyword dtcheck", arg[iarg + 1]);
       iarg += 2;
     } else if (key == "simd") {
       need(1, "yes or no");
-      simd_flag = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      simd_flag = IceInput::logical(lmp, STYLE, "keyword simd", arg[iarg + 1]);
       iarg += 2;
     } else if (key == "inertia") {
       need(1, "sphere or disc");
@@ -152,7 +158,8 @@ void BondIceBeam::settings(int narg, char **arg)
       iarg += 2;
     } else if (key == "up") {
       need(3, "ux uy uz");
-      for (int k = 0; k < 3; k++) up[k] = utils::numeric(FLERR, arg[iarg + 1 + k], false, lmp);
+      for (int k = 0; k < 3; k++)
+        up[k] = IceInput::number(lmp, STYLE, fmt::format("keyword up value {}", k + 1), arg[iarg + 1 + k]);
       const double n = std::sqrt(up[0] * up[0] + up[1] * up[1] + up[2] * up[2]);
       if (n <= 0.0) error->all(FLERR, "Bond style ice/beam: the 'up' vector must not be zero");
       for (double &u : up) u /= n;
@@ -182,11 +189,14 @@ void BondIceBeam::coeff(int narg, char **arg)
   int ilo, ihi;
   utils::bounds(FLERR, arg[0], 1, atom->nbondtypes, ilo, ihi, error);
 
-  const double E_one = utils::numeric(FLERR, arg[1], false, lmp);
-  const double nu_one = utils::numeric(FLERR, arg[2], false, lmp);
-  const double st_one = utils::numeric(FLERR, arg[3], false, lmp);
-  const double ts_one = utils::numeric(FLERR, arg[4], false, lmp);
-  const double z_one = utils::numeric(FLERR, arg[5], false, lmp);
+  auto value = [&](int k, const char *name) {
+    return IceInput::number(lmp, STYLE, fmt::format("{} (bond_coeff {} arg {})", name, arg[0], k + 1), arg[k]);
+  };
+  const double E_one = value(1, "Young's modulus E");
+  const double nu_one = value(2, "Poisson ratio nu");
+  const double st_one = value(3, "tensile strength sigma_t");
+  const double ts_one = value(4, "shear strength tau_s");
+  const double z_one = value(5, "damping ratio zeta");
   if (E_one <= 0.0)
     error->all(FLERR, "Bond style ice/beam: Young's modulus E must be > 0, got {} (bond_coeff {} arg 2)",
                E_one, arg[0]);
@@ -219,15 +229,15 @@ void BondIceBeam::coeff(int narg, char **arg)
     if (shape == "circle") {
       if (iarg + 2 >= narg) error->all(FLERR, "Bond style ice/beam: 'section circle' needs a radius R");
       kind = 1;
-      a = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      a = IceInput::number(lmp, STYLE, "section circle radius R", arg[iarg + 2]);
       if (a <= 0.0) error->all(FLERR, "Bond style ice/beam: section circle radius must be > 0, got {}", a);
       iarg += 3;
     } else if (shape == "rect") {
       if (iarg + 3 >= narg)
         error->all(FLERR, "Bond style ice/beam: 'section rect' needs a width W and a height H");
       kind = 2;
-      a = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
-      b = utils::numeric(FLERR, arg[iarg + 3], false, lmp);
+      a = IceInput::number(lmp, STYLE, "section rect width W", arg[iarg + 2]);
+      b = IceInput::number(lmp, STYLE, "section rect height H", arg[iarg + 3]);
       if (a <= 0.0 || b <= 0.0)
         error->all(FLERR, "Bond style ice/beam: section rect W and H must be > 0, got {} {}", a, b);
       iarg += 4;
@@ -256,6 +266,7 @@ void BondIceBeam::coeff(int narg, char **arg)
 
 void BondIceBeam::init_style()
 {
+  IceInput::require_si_units(lmp, STYLE);    // bond_style may precede the box, and so the units command
   if (!atom->radius_flag || !atom->rmass_flag || !atom->quat_flag || !atom->omega_flag ||
       !atom->torque_flag || atom->molecular != Atom::MOLECULAR)
     error->all(FLERR,
@@ -269,6 +280,9 @@ void BondIceBeam::init_style()
   dim3 = (domain->dimension == 3) ? 1 : 0;
   if (inertia_kind < 0) inertia_factor = dim3 ? 0.4 : 0.5;
   else inertia_factor = (inertia_kind == 0) ? 0.4 : 0.5;
+  // the integrator's disc keyword is not visible here: without keyword inertia, the time-step check
+  // takes the smaller, sphere inertia, which bounds the step under either integrator
+  dt_inertia_factor = inertia_kind < 0 ? 0.4 : inertia_factor;
 
   damp_flag = 0;
   iso_all = 1;
@@ -311,6 +325,7 @@ void BondIceBeam::init_style()
 
   nslot = -1;    // remap the bond list at the first compute
   need_check = true;
+  dt_checked = 0.0;
   refresh_constants = true;
   select_kernel();
 }
@@ -592,16 +607,8 @@ void BondIceBeam::compute(int eflag, int vflag)
                      "Bond style ice/beam: {} bond slots held the state of another bond (a bond list "
                      "reordered, e.g. by delete_bonds remove); those bonds took a new reference state",
                      all_reset);
-    if (dtcheck_flag && update->whichflag == 1) {
-      const double dtc = critical_timestep();
-      if (update->dt > dtc)
-        error->all(FLERR,
-                   "Bond style ice/beam: timestep {:.6g} exceeds the critical time step {:.6g} of the "
-                   "bonded lattice (2/omega_max over axial, shear, bending and torsion modes); reduce "
-                   "the timestep or use 'bond_style ice/beam dtcheck no'",
-                   update->dt, dtc);
-    }
   }
+  if (dtcheck_flag && update->whichflag == 1 && update->dt != dt_checked) check_time_step();
 
   (this->*kernel[evflag ? 1 : 0])(eflag);
 }
@@ -824,6 +831,25 @@ int BondIceBeam::local_state(int n, double *out)
 }
 
 /* ----------------------------------------------------------------------
+   the time-step check, at the setup of every run (init_style clears
+   dt_checked) and whenever the step changes (fix dt/reset, a timestep
+   command between runs); otherwise it costs one comparison per step.
+   Collective: update->dt is the same on every rank.
+------------------------------------------------------------------------- */
+
+void BondIceBeam::check_time_step()
+{
+  const double dtc = critical_timestep();
+  if (update->dt > dtc)
+    error->all(FLERR,
+               "Bond style ice/beam: timestep {:.10g} exceeds the critical time step {:.10g} (ratio {:.4f}) "
+               "of the bonded lattice (2/omega_max over axial, shear, bending and torsion modes); reduce "
+               "the timestep or use 'bond_style ice/beam dtcheck no'",
+               update->dt, dtc, update->dt / dtc);
+  dt_checked = update->dt;
+}
+
+/* ----------------------------------------------------------------------
    critical time step: 2/sqrt(max over atoms of the sum over its bonds of the
    bond element's largest omega^2) (core/beam.h bond_omega2). Collective.
 ------------------------------------------------------------------------- */
@@ -847,8 +873,8 @@ double BondIceBeam::critical_timestep()
     const double *s = &store->values[i][slot[n] * NV];
     if (s[R0] == 0.0) continue;
     const int a = tag[i] < tag[j] ? i : j, b = (a == i) ? j : i;
-    const double Ia = inertia_factor * rmass[a] * radius[a] * radius[a];
-    const double Ib = inertia_factor * rmass[b] * radius[b] * radius[b];
+    const double Ia = dt_inertia_factor * rmass[a] * radius[a] * radius[a];
+    const double Ib = dt_inertia_factor * rmass[b] * radius[b] * radius[b];
     const double lam = icedem::bond_omega2(stiffness_of(s), s[R0], rmass[a], rmass[b], Ia, Ib, !dim3);
     const double gam = icedem::bond_damping_rate(damping_of(s), s[R0], rmass[a], rmass[b], Ia, Ib, !dim3);
     w2[i][0] += lam;

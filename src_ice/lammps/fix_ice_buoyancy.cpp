@@ -4,14 +4,18 @@
 
 #include "fix_ice_buoyancy.h"
 
+#include "ice_cite.h"
+
 #include "atom.h"
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
 #include "memory.h"
+#include "modify.h"
 #include "update.h"
 
 #include "core/buoyancy.h"
+#include "core/timestep.h"
 
 #include <algorithm>
 #include <cmath>
@@ -25,6 +29,8 @@ static const char *const STYLE = "Fix ice/buoyancy";
 
 FixIceBuoyancy::FixIceBuoyancy(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg)
 {
+  IceInput::require_si_units(lmp, STYLE);
+  IceCite::add(lmp, IceCite::WATER);
   if (narg < 5)
     error->all(FLERR, "{}: missing argument(s); expected 'fix ID group ice/buoyancy rho_w level "
                "[g value] [axis y|z] [shape ...]', got {} argument(s) after the style", STYLE, narg - 3);
@@ -36,7 +42,6 @@ FixIceBuoyancy::FixIceBuoyancy(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, nar
   axis = dimension == 3 ? 2 : 1;
   rho_w.parse(lmp, STYLE, "water density rho_w (arg 4)", arg[3], IceParam::POSITIVE);
   level.parse(lmp, STYLE, "water level (arg 5)", arg[4]);
-  gravity.set_constant(9.81);
 
   int iarg = 5;
   while (iarg < narg) {
@@ -56,6 +61,10 @@ FixIceBuoyancy::FixIceBuoyancy(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, nar
       iarg += 2;
     } else if (key == "shape") {
       iarg = shape.parse(lmp, STYLE, narg, arg, iarg);
+    } else if (key == "dtcheck") {
+      if (iarg + 2 > narg) error->all(FLERR, "{}: keyword dtcheck needs a value (yes or no)", STYLE);
+      dtcheck = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      iarg += 2;
     } else {
       error->all(FLERR, "{}: unknown keyword '{}'", STYLE, key);
     }
@@ -95,20 +104,71 @@ void FixIceBuoyancy::init()
     error->all(FLERR, "{} does not support run_style respa", STYLE);
   rho_w.init(lmp);
   level.init(lmp);
-  gravity.init(lmp);
+  if (gravity.is_set()) gravity.init(lmp);
   shape.init(lmp);
   apply = shape.is_column() ? &FixIceBuoyancy::apply_force<true> : &FixIceBuoyancy::apply_force<false>;
   masses_checked = false;    // masses may have been reset between runs
+  dt_checked = 0.0;          // check the time step at this run's setup
 }
 
 void FixIceBuoyancy::setup(int vflag)
 {
+  resolve_gravity();
   post_force(vflag);
 }
 
 void FixIceBuoyancy::min_setup(int vflag)
 {
+  resolve_gravity();
   post_force(vflag);
+}
+
+// g is the keyword g, or else that of fix gravity, or else DEFAULT_G with a warning. Resolved at
+// setup, after every fix's init, so a fix gravity defined after this fix counts too.
+void FixIceBuoyancy::resolve_gravity()
+{
+  gvec = nullptr;
+  std::string gid;
+  const char *const axis_name = axis == 1 ? "y" : "z";
+  for (auto *fix : modify->get_fix_by_style("^gravity")) {
+    int dim = -1;
+    auto *vec = static_cast<double *>(fix->extract("gvec", dim));
+    if (!vec || dim != 1) continue;
+    const double g = -vec[axis];
+    double horizontal = 0.0;
+    for (int k = 0; k < 3; k++)
+      if (k != axis) horizontal = std::max(horizontal, std::fabs(vec[k]));
+    if (!std::isfinite(g) || !(g > 0.0) || horizontal > 1e-9 * std::fabs(g))
+      error->all(FLERR, "{} {}: fix gravity {} accelerates along ({}, {}, {}), not along -{}; buoyancy acts "
+                 "along axis {}: point fix gravity along -{}, or give keyword g", STYLE, id, fix->id, vec[0],
+                 vec[1], vec[2], axis_name, axis_name, axis_name);
+    if (gvec && g != -gvec[axis])
+      error->all(FLERR, "{} {}: fix gravity {} and fix gravity {} give different g ({} and {}); give "
+                 "keyword g", STYLE, id, gid, fix->id, -gvec[axis], g);
+    if (!gvec) {
+      gvec = vec;
+      gid = fix->id;
+    }
+  }
+  if (gvec && gravity.is_set()) {
+    const double g_fix = -gvec[axis], g_key = gravity.value(lmp);
+    if (std::fabs(g_key - g_fix) > 1e-12 * std::fabs(g_fix))
+      error->all(FLERR, "{} {}: keyword g = {} differs from g = {} of fix gravity {}; give the same value, "
+                 "or leave out keyword g (the fix then takes g from fix gravity)", STYLE, id, g_key, g_fix,
+                 gid);
+  }
+  if (!gvec && !gravity.is_set() && !warned_default_g) {
+    warned_default_g = true;
+    if (comm->me == 0)
+      error->warning(FLERR, "{} {}: no fix gravity and no keyword g: using g = {} m/s^2", STYLE, id,
+                     DEFAULT_G);
+  }
+}
+
+// the g that scales the force now: keyword g, else fix gravity's, else DEFAULT_G (resolve_gravity)
+double FixIceBuoyancy::current_g() const
+{
+  return gravity.is_set() ? gravity.value(lmp) : gvec ? -gvec[axis] : DEFAULT_G;
 }
 
 void FixIceBuoyancy::min_post_force(int vflag)
@@ -116,9 +176,43 @@ void FixIceBuoyancy::min_post_force(int vflag)
   post_force(vflag);
 }
 
+// the heave check runs at the setup of every run (init clears dt_checked) and whenever the time step
+// changes (fix dt/reset, a timestep command between runs): one comparison per step otherwise
 void FixIceBuoyancy::post_force(int /*vflag*/)
 {
+  if (dtcheck && update->whichflag == 1 && update->dt != dt_checked) check_heave_step();
   (this->*apply)();
+}
+
+// Heave of each particle of the group: stiffness k = rho_w g A_w with A_w its largest water-plane
+// area (the footprint of a column), mass m, limit critical_step(k/m, 0) = 2/omega (core/timestep.h).
+// fix ice/drag's linearly implicit drag only widens it (docs/fix_ice_buoyancy.md), so it is left out.
+// Collective: the smallest limit over all ranks decides.
+void FixIceBuoyancy::check_heave_step()
+{
+  const double weight = rho_w.value(lmp) * current_g();
+  const bool column = shape.is_column();
+  const double height = column ? shape.height(lmp) : 0.0;
+  const double rho_ice = column ? shape.rho_ice(lmp) : 0.0;
+  const double *radius = atom->radius;
+  const double *rmass = atom->rmass;
+  const int *mask = atom->mask;
+  double mine = 1e300;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit) || rmass[i] <= 0.0 || (!column && radius[i] <= 0.0)) continue;
+    const double area = column ? icedem::column_footprint(rmass[i], rho_ice, height)
+                               : icedem::waterplane_area_max(dimension, radius[i]);
+    mine = std::min(mine, icedem::critical_step(weight * area / rmass[i], 0.0));
+  }
+  double dtc = 1e300;
+  MPI_Allreduce(&mine, &dtc, 1, MPI_DOUBLE, MPI_MIN, world);
+  if (update->dt > dtc)
+    error->all(FLERR,
+               "{} {}: timestep {:.10g} exceeds the critical heave step {:.10g} (ratio {:.4f}): 2/omega with "
+               "omega^2 = rho_w g A_w / m for the stiffest particle (A_w its largest water-plane area); "
+               "reduce the timestep or use the fix keyword 'dtcheck no'",
+               STYLE, id, update->dt, dtc, update->dt / dtc);
+  dt_checked = update->dt;
 }
 
 // the shape is chosen once, at init: spheres/discs (radius) or columns (height H, footprint from the mass)
@@ -126,7 +220,7 @@ template <bool COLUMN> void FixIceBuoyancy::apply_force()
 {
   const double rho = rho_w.value(lmp);
   const double surface = level.value(lmp);
-  const double g = gravity.value(lmp);
+  const double g = current_g();
   double height = 0.0, rho_ice = 0.0;
   if constexpr (COLUMN) {
     height = shape.height(lmp);
