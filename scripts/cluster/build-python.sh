@@ -7,9 +7,13 @@
 #   scripts/cluster/build-python.sh <LAMMPS prefix> <venv>      (or: make cluster-lammps)
 #
 # What it installs into <venv>:
-#   * numpy, at the version requirements.txt pins (the drivers and the module's numpy access);
-#   * mpi4py $MPI4PY_VERSION built from its source release with MPICC=mpicc.openmpi (never a
-#     binary wheel, which would bring an MPI of its own), with pinned Cython and setuptools;
+#   * requirements.txt, the pins of the wheel's venv, less the wheel's own engine and MPI
+#     (lammps, mpich, mpi4py): numpy, scipy, MDAnalysis, matplotlib, pytest, ... at the same
+#     versions, so that every icedem driver and its post-processing runs here too; and the
+#     icedem package itself, editable (as make venv installs it);
+#   * mpi4py at the version requirements.txt pins, built from its source release with
+#     MPICC=mpicc.openmpi (never a binary wheel, which would bring or pick an MPI of its own),
+#     with pinned Cython and setuptools;
 #   * the `lammps` package from the LAMMPS source tree's python/ directory, installed without a
 #     copy of the library (the package-only mode of its setup.py); its liblammps.so is a
 #     symbolic link to <prefix>/lib/liblammps.so, the very library the lmp binary and the
@@ -31,15 +35,17 @@ VENV="${2:?usage: build-python.sh <LAMMPS prefix> <venv>}"
 DIR="${ICEDEM_CLUSTER_DIR:-$ROOT/build-cluster}"
 PYTHON="${PYTHON:-python3}"
 
-MPI4PY_VERSION=4.1.2
 CYTHON_VERSION=3.3.1
 SETUPTOOLS_VERSION=84.2.1
-NUMPY_VERSION="$(sed -n 's/^numpy==\(.*\)$/\1/p' "$ROOT/requirements.txt")"
+REQUIREMENTS="$ROOT/requirements.txt"
+MPI4PY_VERSION="$(sed -n 's/^mpi4py==\(.*\)$/\1/p' "$REQUIREMENTS")"
+# the wheel's engine and MPI stay out; this venv gets the cluster build's own
+WHEEL_ONLY='^(lammps|mpich|mpi4py)=='
 
 say() { echo "IceDEM cluster python: $*"; }
 die() { echo "IceDEM cluster python: ERROR: $*" >&2; exit 1; }
 
-[ -n "$NUMPY_VERSION" ] || die "requirements.txt pins no numpy version"
+[ -n "$MPI4PY_VERSION" ] || die "requirements.txt pins no mpi4py version"
 [ -x "$PREFIX/bin/lmp" ] && [ -f "$PREFIX/.icedem-cluster" ] \
   || die "no cluster LAMMPS install in $PREFIX; run scripts/cluster/build-lammps.sh first"
 LIBLAMMPS="$PREFIX/lib/liblammps.so"
@@ -50,7 +56,9 @@ command -v "$PYTHON" >/dev/null || die "no $PYTHON"
 
 # --- 0. Reuse ---------------------------------------------------------------------------
 py_version="$("$PYTHON" -c 'import sys; print(".".join(map(str, sys.version_info[:3])))')"
-CONFIG="python=$py_version numpy=$NUMPY_VERSION mpi4py=$MPI4PY_VERSION cython=$CYTHON_VERSION mpicc=$MPICC"
+requirements="$(grep -Ev "$WHEEL_ONLY" "$REQUIREMENTS" | grep -Ev '^\s*(#|$)' | sort | tr '\n' ' ')"
+CONFIG="python=$py_version mpi4py=$MPI4PY_VERSION cython=$CYTHON_VERSION setuptools=$SETUPTOOLS_VERSION"
+CONFIG="$CONFIG mpicc=$MPICC requirements=[${requirements% }]"
 CONFIG="$CONFIG lammps=[$(tr '\n' ' ' < "$PREFIX/.icedem-cluster" | sed 's/ *$//')]"
 STAMP="$VENV/.icedem-cluster-python"
 if [ -f "$STAMP" ] && [ "$(head -n 1 "$STAMP")" = "$CONFIG" ] && [ -x "$VENV/bin/python" ] \
@@ -76,20 +84,36 @@ source_version="$(sed -n 's/^#define LAMMPS_VERSION "\(.*\)"$/\1/p' "$version_h"
 [ "$built" = "$source_version" ] \
   || die "the LAMMPS source in $src is '$source_version', the install in $PREFIX is '$built'"
 
-# --- 2. The venv, numpy, and mpi4py against Open MPI -----------------------------------
+# --- 2. The venv: the project's pins, icedem, and mpi4py against Open MPI -----------------
 start=$(date +%s)
 rm -rf "$VENV"
 say "creating $VENV from $PYTHON $py_version"
 "$PYTHON" -m venv "$VENV"
 pip=("$VENV/bin/python" -m pip -q --disable-pip-version-check)
-say "installing numpy $NUMPY_VERSION, Cython $CYTHON_VERSION, setuptools $SETUPTOOLS_VERSION"
-"${pip[@]}" install "numpy==$NUMPY_VERSION" "cython==$CYTHON_VERSION" "setuptools==$SETUPTOOLS_VERSION"
-say "building mpi4py $MPI4PY_VERSION from source with MPICC=$MPICC (log: $DIR/mpi4py-build.log)"
-# --no-binary: never the PyPI wheel; --no-cache-dir: never a wheel built earlier against
-# another MPI; --no-build-isolation: the pinned Cython and setuptools above.
-MPICC="$MPICC" "${pip[@]}" install -v --no-binary mpi4py --no-cache-dir --no-build-isolation \
-  "mpi4py==$MPI4PY_VERSION" > "$DIR/mpi4py-build.log" 2>&1 \
-  || { tail -n 40 "$DIR/mpi4py-build.log"; die "mpi4py build failed (log: $DIR/mpi4py-build.log)"; }
+say "installing requirements.txt without lammps, mpich, mpi4py; Cython $CYTHON_VERSION, setuptools $SETUPTOOLS_VERSION"
+# shellcheck disable=SC2086  # one requirement a word
+"${pip[@]}" install $requirements "cython==$CYTHON_VERSION" "setuptools==$SETUPTOOLS_VERSION"
+"${pip[@]}" install --no-deps --no-build-isolation -e "$ROOT" > "$DIR/icedem-install.log" 2>&1 \
+  || { tail -n 20 "$DIR/icedem-install.log"; die "installing icedem (editable) failed"; }
+# mpi4py: one wheel built here from the source release, kept in $DIR/mpi4py-wheel/<key> so that a
+# venv rebuilt for other pins does not compile it again. --no-binary: never the PyPI wheel;
+# --no-cache-dir: never pip's cached wheel of an earlier build against another MPI;
+# --no-build-isolation: the pinned Cython and setuptools above.
+openmpi="$("$MPICC" --showme:version 2>&1 | sed -n 's/.*Open MPI \([0-9.]*\).*/\1/p')"
+[ -n "$openmpi" ] || die "$MPICC is not Open MPI's compiler wrapper"
+wheels="$DIR/mpi4py-wheel/mpi4py-$MPI4PY_VERSION-py$py_version-openmpi-$openmpi"
+if ! ls "$wheels"/mpi4py-*.whl >/dev/null 2>&1; then
+  say "building mpi4py $MPI4PY_VERSION from source with MPICC=$MPICC, Open MPI $openmpi (log: $DIR/mpi4py-build.log)"
+  rm -rf "$wheels.tmp"
+  MPICC="$MPICC" "${pip[@]}" wheel -v --no-deps --no-binary mpi4py --no-cache-dir --no-build-isolation \
+    -w "$wheels.tmp" "mpi4py==$MPI4PY_VERSION" > "$DIR/mpi4py-build.log" 2>&1 \
+    || { tail -n 40 "$DIR/mpi4py-build.log"; die "mpi4py build failed (log: $DIR/mpi4py-build.log)"; }
+  rm -rf "$wheels"
+  mv "$wheels.tmp" "$wheels"
+else
+  say "mpi4py $MPI4PY_VERSION: reusing the wheel built here in $wheels"
+fi
+"${pip[@]}" install --no-index --no-deps "$wheels"/mpi4py-*.whl
 
 # --- 3. The LAMMPS module of this build ---------------------------------------------------
 say "installing the lammps module from $src/python"

@@ -5,9 +5,9 @@ MPI.COMM_WORLD is split into one communicator per ``--instance`` (ranks in conti
 and each instance runs ``input_decks/drop_drift/in.drop_drift`` with its own deck variables in its
 own directory ``OUT/instance-K``. After the run, rank 0 of each instance writes ``result.json``
 there: the parameters, the ranks LAMMPS ran on, the MPI library, the final per-atom state at
-full precision (gathered by atom ID through the module) and the drop_drift analysis of
-``icedem.demo`` (each block's immersion against its analytic floating draft, its drift against
-the current).
+full precision (gathered by atom ID through the module) and the analysis of
+``icedem.drop_drift`` (the dump read through MDAnalysis; each block's immersion against its
+analytic floating draft, its drift against the current).
 
     mpirun -np 2 python scripts/cluster/drop_drift_mpi.py --steps 2000 --out run
     srun python scripts/cluster/drop_drift_mpi.py --instance current=0.3 \\
@@ -15,8 +15,8 @@ the current).
     python scripts/cluster/drop_drift_mpi.py      # serial; mpi4py is then optional
 
 Run it with scripts/python-ice (ICEDEM_PYTHON selects the cluster build's venv), or with that
-venv's python and PYTHONPATH=<repo>/scripts and LAMMPS_PLUGIN_PATH (or ICEDEM_BUILD) naming the
-plugin build of the same LAMMPS (docs/install.md).
+venv's python directly and ICEDEM_BUILD (or LAMMPS_PLUGIN_PATH) naming the plugin build of the
+same LAMMPS (docs/install.md).
 """
 
 import argparse
@@ -27,7 +27,7 @@ from pathlib import Path
 
 import numpy as np
 
-from icedem import demo, env
+from icedem import deck, drop_drift, env
 
 #: The deck's variables that an instance may set (input_decks/drop_drift/in.drop_drift).
 DECK_VARIABLES = ("dt", "current", "wind", "rho_i", "rho_w", "cd")
@@ -66,14 +66,14 @@ def world_and_split(ninstances):
 
 def run_instance(index, values, steps, every, comm, mpi):
     """Run the deck in the current directory on comm; return the result (on every rank)."""
-    params = dict(demo.DEFAULTS)
+    params = dict(drop_drift.DEFAULTS)
     params.update(values)
     cmdargs = ["-log", "log.lammps", "-var", "nsteps", str(steps), "-var", "every", str(every)]
     for key, value in values.items():
         cmdargs += ["-var", key, repr(value)]
-    lmp = env.lammps(cmdargs=cmdargs, comm=comm)
+    lmp = env.lammps(cmdargs=cmdargs, comm=comm, quiet=True)
     try:
-        lmp.file(str(demo.DECK))
+        lmp.file(str(deck.path("drop_drift")))
         natoms = lmp.get_natoms()
         state = {name: np.array(lmp.gather_atoms(name, 1, count)).reshape(natoms, count).tolist()
                  for name, count in (("x", 3), ("v", 3), ("omega", 3), ("radius", 1))}
@@ -114,7 +114,7 @@ def main(argv=None):
     os.chdir(workdir)  # the deck writes drop_drift.dump and log.lammps here
     result = run_instance(index, instances[index], args.steps, args.every, comm, mpi)
     if rank == 0:
-        _, _, _, _, rows = demo.analyse(workdir, result["params"])
+        _, _, _, _, rows = drop_drift.analyse(workdir, result["params"])
         result["blocks"] = [{k: float(v) for k, v in row.items()} for row in rows]
         (workdir / "result.json").write_text(json.dumps(result, indent=1) + "\n")
     if comm is not None:

@@ -19,7 +19,6 @@ from cluster_util import (CLUSTER_LMP, CLUSTER_PLUGIN, CLUSTER_PREFIX, CLUSTER_P
 
 DRIVER = ROOT / "scripts" / "cluster" / "drop_drift_mpi.py"
 CHECK = ROOT / "scripts" / "cluster" / "python_mpi_check.py"
-BUILD_PYTHON = ROOT / "scripts" / "cluster" / "build-python.sh"
 STEPS = 1500  # 15 s: splash-down, the first heave and most of the drift spin-up
 # Two parameter sets: the deck's defaults, and a faster current with lighter ice and less drag.
 A = ("current=0.3",)
@@ -86,12 +85,13 @@ def assert_physical(result):
 
 @pytest.fixture(scope="module")
 def wheel(tmp_path_factory):
-    """The driver on the wheel (its python, serial, no mpi4py there): A and B, one run each."""
+    """The driver on the wheel (its python and mpi4py on the mpich wheel, serial): A and B."""
     base = tmp_path_factory.mktemp("wheel")
     results = {}
     for name, words in (("A", A), ("B", B)):
         results[name], = run_driver(base / name, wheel_env(), 1, words)
-        assert results[name]["mpi_library"] is None and results[name]["lammps_ranks"] == 1
+        assert results[name]["mpi_library"].startswith("MPICH")
+        assert results[name]["lammps_ranks"] == 1
         assert results[name]["lammps_version"] != cluster_version()
     return results
 
@@ -109,7 +109,7 @@ def test_cluster_venv_is_its_own():
     # a wheel built on this machine is tagged linux_x86_64, the PyPI wheels manylinux
     tag = re.search(r"^Tag: (\S+)$", out["wheel"], flags=re.M).group(1)
     assert tag.endswith("-linux_x86_64"), out["wheel"]
-    pinned = re.search(r"^MPI4PY_VERSION=(\S+)$", BUILD_PYTHON.read_text(), flags=re.M).group(1)
+    pinned = re.search(r"^mpi4py==(\S+)$", (ROOT / "requirements.txt").read_text(), flags=re.M)[1]
     assert out["mpi4py"] == pinned
     ldd = subprocess.run(["ldd", out["ext"]], capture_output=True, text=True, check=True).stdout
     libmpi = re.search(r"libmpi\.so\S* => (\S+)", ldd)
