@@ -175,3 +175,23 @@ def test_split_communicator_runs_two_independent_instances(tmp_path, wheel, npro
     for a, b in zip(first["blocks"], second["blocks"]):
         assert b["drift_final"] > a["drift_final"] + 0.05
         assert b["draft_analytic"] < a["draft_analytic"]
+
+
+def ensemble_table(stdout):
+    """The member rows of icedem.ensemble's table: (member, ranks, rho_i, draft, analytic, err)."""
+    rows = [line.split() for line in stdout.splitlines() if re.match(r"\s*\d+\s+\d+\s", line)]
+    return [(int(r[0]), int(r[1])) + tuple(float(v) for v in r[2:]) for r in rows]
+
+
+def test_package_ensemble_driver_on_the_cluster_module(tmp_path):
+    """The package's own split-communicator driver (python -m icedem.ensemble: one floating
+    sphere of its own density per member) on 2 Open MPI ranks prints the table the wheel prints
+    on 2 MPICH ranks, and each member floats at its own analytic draft."""
+    cmd = [PYTHON_ICE, "-np", 2, "-m", "icedem.ensemble", "--steps", 2000]
+    got = ensemble_table(run(cmd, cluster_python_env(), tmp_path).stdout)
+    want = ensemble_table(run(cmd, wheel_env(), tmp_path).stdout)
+    assert [row[:2] for row in got] == [(0, 1), (1, 1)]
+    assert got == want
+    assert got[0][2] != got[1][2] and got[0][3] != got[1][3]
+    for member in got:
+        assert abs(member[3] / member[4] - 1) < 5e-3, member
