@@ -10,7 +10,6 @@
 #include "bond_ice_beam.h"
 
 #include "core/beam.h"
-#include "fix_ice_beam_breaks.h"
 #include "fix_ice_store.h"
 #include "fix_ice_velocities.h"
 #include "ice_cite.h"
@@ -345,7 +344,7 @@ void BondIceBeam::init_style()
 
   breaks.clear();
   for (auto *f : modify->get_fix_by_style("^ice/beam/breaks$"))
-    if (auto *b = dynamic_cast<FixIceBeamBreaks *>(f)) breaks.push_back(b);
+    if (auto *b = dynamic_cast<IceBreakListener *>(f)) breaks.push_back(b);
   velocities = damp_flag ? FixIceVelocities::use(lmp, "Bond style ice/beam") : nullptr;
   if (update->whichflag == 1) check_orientation_integration();
 

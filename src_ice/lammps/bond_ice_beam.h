@@ -13,12 +13,13 @@
 #define ICEDEM_BOND_ICE_BEAM_H
 
 #include "bond.h"
+#include "ice_beam_breaks.h"
 
 #include <vector>
 
 namespace LAMMPS_NS {
 
-class BondIceBeam : public Bond {
+class BondIceBeam : public Bond, public IceBreakSource {
  public:
   // layout of one bond slot in the ICE/STORE row of its atom (values per bond: NV)
   enum Slot {
@@ -66,7 +67,7 @@ class BondIceBeam : public Bond {
   double critical_timestep();                     // smallest 2/omega over the bonded lattice (collective)
   int local_state(int n, double *out);            // bondlist entry n -> ratio, N, M, V, T (0 if not counted)
   static constexpr int NLOCAL_OUT = 7;            // tag1 tag2 ratio N M V T
-  int nbroken_local();                            // broken bonds owned by this rank, counted once
+  int nbroken_local() override;                   // broken bonds owned by this rank, counted once
 
  protected:
   // per bond type
@@ -90,7 +91,7 @@ class BondIceBeam : public Bond {
   class FixIceStore *store = nullptr;
   class FixIceVelocities *velocities = nullptr;    // with damping: the velocities of the last evaluation
   double **vel = nullptr, **omg = nullptr;          // velocities the dashpots see this evaluation
-  std::vector<class FixIceBeamBreaks *> breaks;     // every fix ice/beam/breaks, told of each break
+  std::vector<IceBreakListener *> breaks;   // every fix ice/beam/breaks, told of each break
 
   // bondlist entry -> slot in the owning atom's bond list
   int *slot = nullptr;

@@ -4,9 +4,9 @@
 
 #include "fix_ice_beam_breaks.h"
 
-#include "bond_ice_beam.h"
 #include "ice_param.h"
 
+#include "bond.h"
 #include "error.h"
 #include "force.h"
 #include "memory.h"
@@ -47,7 +47,7 @@ int FixIceBeamBreaks::setmask()
 
 void FixIceBeamBreaks::init()
 {
-  if (!force->bond || !dynamic_cast<BondIceBeam *>(force->bond))
+  if (!force->bond || !dynamic_cast<IceBreakSource *>(force->bond))
     error->all(FLERR, "Fix ice/beam/breaks {} needs bond_style ice/beam", id);
 }
 
@@ -77,7 +77,7 @@ void FixIceBeamBreaks::record(double tag1, double tag2, const double *x, double 
 
 double FixIceBeamBreaks::compute_scalar()
 {
-  auto bond = dynamic_cast<BondIceBeam *>(force->bond);
+  auto bond = force->bond ? dynamic_cast<IceBreakSource *>(force->bond) : nullptr;
   double mine = bond ? bond->nbroken_local() : 0.0, all = 0.0;
   MPI_Allreduce(&mine, &all, 1, MPI_DOUBLE, MPI_SUM, world);
   return all;

@@ -16,10 +16,11 @@
 #define ICEDEM_FIX_ICE_BEAM_BREAKS_H
 
 #include "fix.h"
+#include "ice_beam_breaks.h"
 
 namespace LAMMPS_NS {
 
-class FixIceBeamBreaks : public Fix {
+class FixIceBeamBreaks : public Fix, public IceBreakListener {
  public:
   static constexpr int NCOLS = 8;
 
@@ -31,8 +32,7 @@ class FixIceBeamBreaks : public Fix {
   double compute_vector(int) override;
   double memory_usage() override;
 
-  // called by bond_style ice/beam on the rank that counts the break
-  void record(double tag1, double tag2, const double *x, double ratio);
+  void record(double tag1, double tag2, const double *x, double ratio) override;
 
  private:
   double **events = nullptr;
