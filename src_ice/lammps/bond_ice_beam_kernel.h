@@ -1,0 +1,123 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   IceDEM: bond_style ice/beam, internal: one bond evaluated from its slot
+   state (bond_ice_beam.h, BondIceBeam::Slot) through the core beam laws.
+   Used by the force loop (bond_ice_beam_kernel.cpp) and by the per-bond
+   output (bond_ice_beam_slots.cpp); not a public header.
+------------------------------------------------------------------------- */
+
+#ifndef ICEDEM_BOND_ICE_BEAM_KERNEL_H
+#define ICEDEM_BOND_ICE_BEAM_KERNEL_H
+
+#include "bond_ice_beam.h"
+#include "core/beam.h"
+
+namespace LAMMPS_NS {
+namespace IceBeamKernel {
+
+using icedem::Vec3;
+
+inline icedem::BeamStiffness stiffness_of(const double *s)
+{
+  icedem::BeamStiffness k;
+  k.k_a = s[BondIceBeam::KA];
+  k.k_t = s[BondIceBeam::KT];
+  k.kd_h = s[BondIceBeam::KDH];
+  k.ko_h = s[BondIceBeam::KOH];
+  k.kd_w = s[BondIceBeam::KDW];
+  k.ko_w = s[BondIceBeam::KOW];
+  return k;
+}
+
+inline icedem::StressFactors factors_of(const double *s)
+{
+  return {s[BondIceBeam::FA], s[BondIceBeam::FH], s[BondIceBeam::FW], s[BondIceBeam::FS],
+          s[BondIceBeam::FT]};
+}
+
+inline icedem::BeamDamping damping_of(const double *s)
+{
+  icedem::BeamDamping c;
+  c.c_a = s[BondIceBeam::CA];
+  c.c_s = s[BondIceBeam::CS];
+  c.c_r = s[BondIceBeam::CR];
+  c.c_t = s[BondIceBeam::CT];
+  return c;
+}
+
+// Result of evaluating one bond: generalised loads and, for the failure check, the stresses.
+struct Eval {
+  double N = 0.0, T = 0.0, energy = 0.0;
+  icedem::BeamStress stress;                            // sigma, tau, largest end moment, shear force
+  double f1[3] = {0.0, 0.0, 0.0};                       // force on particle 1 (lower tag)
+  double tq1[3] = {0.0, 0.0, 0.0}, tq2[3] = {0.0, 0.0, 0.0};
+};
+
+/* ----------------------------------------------------------------------
+   one bond: particle 1 = lower tag. Fills loads, stresses, force on 1 and torques.
+------------------------------------------------------------------------- */
+
+
+template <int DIM3, int DAMP, int STRESS>
+ICEDEM_HOT void evaluate(const double *s, const double *x1, const double *x2, const double *q1, const double *q2,
+                     const double *v1, const double *v2, const double *w1, const double *w2, bool iso,
+                     Eval &out, bool want_energy)
+{
+  const double L0 = s[BondIceBeam::R0];
+  const icedem::BeamStiffness k = stiffness_of(s);
+  if (DIM3) {
+    const Vec3 del{x2[0] - x1[0], x2[1] - x1[1], x2[2] - x1[2]};
+    // 3D: q1, q2 point at the particles' rotation matrices (row-major 3x3, rotation_matrix())
+    const icedem::Rot3 &ra = *reinterpret_cast<const icedem::Rot3 *>(q1);
+    const icedem::Rot3 &rb = *reinterpret_cast<const icedem::Rot3 *>(q2);
+    const Vec3 a1 = icedem::apply(ra, s + BondIceBeam::D1);
+    const Vec3 b1 = icedem::apply(ra, s + BondIceBeam::P1);
+    const Vec3 a2 = icedem::apply(rb, s + BondIceBeam::D2);
+    const Vec3 b2 = icedem::apply(rb, s + BondIceBeam::P2);
+    const icedem::BeamKinematics3 kin = icedem::beam_kinematics_3d(del, a1, a2, b1, b2, L0);
+    icedem::BeamRates3 rates;
+    icedem::BeamDamping c;
+    if (DAMP) {
+      c = damping_of(s);
+      const Vec3 v{v2[0] - v1[0], v2[1] - v1[1], v2[2] - v1[2]};
+      rates = icedem::beam_rates_3d(kin, v, icedem::from_array(w1), icedem::from_array(w2));
+    }
+    const icedem::BeamLoads3 l = icedem::beam_loads_3d(kin, rates, k, c, L0, iso);
+    out.N = l.N;
+    out.T = l.T;
+    if (STRESS) out.stress = icedem::beam_stress_3d(l, kin.b1, kin.invL, factors_of(s), iso);
+    const icedem::BeamAction3 act = icedem::beam_action_3d(kin, l);
+    out.f1[0] = act.F1.x, out.f1[1] = act.F1.y, out.f1[2] = act.F1.z;
+    out.tq1[0] = act.tq1.x, out.tq1[1] = act.tq1.y, out.tq1[2] = act.tq1.z;
+    out.tq2[0] = act.tq2.x, out.tq2[1] = act.tq2.y, out.tq2[2] = act.tq2.z;
+    if (want_energy) out.energy = icedem::beam_energy_3d(kin, k, iso);
+  } else {
+    const double dx = x2[0] - x1[0], dy = x2[1] - x1[1];
+    double a1x, a1y, a2x, a2y;
+    icedem::rotate_2d(q1, s[BondIceBeam::D1], s[BondIceBeam::D1 + 1], a1x, a1y);
+    icedem::rotate_2d(q2, s[BondIceBeam::D2], s[BondIceBeam::D2 + 1], a2x, a2y);
+    const icedem::BeamKinematics2 kin = icedem::beam_kinematics_2d(dx, dy, a1x, a1y, a2x, a2y, L0);
+    icedem::BeamDamping c;
+    double vx = 0.0, vy = 0.0, om1 = 0.0, om2 = 0.0;
+    if (DAMP) {
+      c = damping_of(s);
+      vx = v2[0] - v1[0];
+      vy = v2[1] - v1[1];
+      om1 = w1[2];
+      om2 = w2[2];
+    }
+    const icedem::BeamLoads2 l = icedem::beam_loads_2d(kin, vx, vy, om1, om2, k, c, L0);
+    out.N = l.N;
+    if (STRESS) out.stress = icedem::beam_stress_2d(l, kin.invL, factors_of(s));
+    icedem::beam_action_2d(kin, l, out.f1[0], out.f1[1]);
+    out.f1[2] = 0.0;
+    out.tq1[0] = out.tq1[1] = out.tq2[0] = out.tq2[1] = 0.0;
+    out.tq1[2] = -l.M1;
+    out.tq2[2] = -l.M2;
+    if (want_energy) out.energy = icedem::beam_energy_2d(kin, k);
+  }
+}
+
+}    // namespace IceBeamKernel
+}    // namespace LAMMPS_NS
+
+#endif
