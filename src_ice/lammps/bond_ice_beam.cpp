@@ -103,7 +103,7 @@ void BondIceBeam::allocate()
   for (int i = 0; i < np1; i++) {
     setflag[i] = 0;
     E[i] = nu[i] = sigma_t[i] = tau_s[i] = zeta[i] = sec_a[i] = sec_b[i] = 0.0;
-    section_kind[i] = 0;
+    section_kind[i] = SECTION_MIN_RADIUS;
   }
 }
 
@@ -139,8 +139,8 @@ void BondIceBeam::settings(int narg, char **arg)
     } else if (key == "inertia") {
       need(1, "sphere or disc");
       const std::string v = arg[iarg + 1];
-      if (v == "sphere") inertia_kind = 0;
-      else if (v == "disc") inertia_kind = 1;
+      if (v == "sphere") inertia_kind = INERTIA_SPHERE;
+      else if (v == "disc") inertia_kind = INERTIA_DISC;
       else
         error->all(FLERR, "Bond style ice/beam: inertia must be 'sphere' or 'disc', got '{}'", v);
       iarg += 2;
@@ -204,7 +204,7 @@ void BondIceBeam::coeff(int narg, char **arg)
     error->all(FLERR, "Bond style ice/beam: damping ratio zeta must be >= 0, got {} (bond_coeff {} arg 6)",
                z_one, arg[0]);
 
-  int kind = 0;
+  int kind = SECTION_MIN_RADIUS;
   double a = 0.0, b = 0.0;
   int iarg = 6;
   while (iarg < narg) {
@@ -216,14 +216,14 @@ void BondIceBeam::coeff(int narg, char **arg)
     const std::string shape = arg[iarg + 1];
     if (shape == "circle") {
       if (iarg + 2 >= narg) error->all(FLERR, "Bond style ice/beam: 'section circle' needs a radius R");
-      kind = 1;
+      kind = SECTION_CIRCLE;
       a = IceInput::number(lmp, STYLE, "section circle radius R", arg[iarg + 2]);
       if (a <= 0.0) error->all(FLERR, "Bond style ice/beam: section circle radius must be > 0, got {}", a);
       iarg += 3;
     } else if (shape == "rect") {
       if (iarg + 3 >= narg)
         error->all(FLERR, "Bond style ice/beam: 'section rect' needs a width W and a height H");
-      kind = 2;
+      kind = SECTION_RECT;
       a = IceInput::number(lmp, STYLE, "section rect width W", arg[iarg + 2]);
       b = IceInput::number(lmp, STYLE, "section rect height H", arg[iarg + 3]);
       if (a <= 0.0 || b <= 0.0)
@@ -266,11 +266,11 @@ void BondIceBeam::init_style()
                "owners of a bond must see it break");
 
   dim3 = (domain->dimension == 3) ? 1 : 0;
-  if (inertia_kind < 0) inertia_factor = dim3 ? icedem::kSphereInertia : icedem::kDiscInertia;
-  else inertia_factor = (inertia_kind == 0) ? icedem::kSphereInertia : icedem::kDiscInertia;
+  if (inertia_kind == INERTIA_DEFAULT) inertia_factor = dim3 ? icedem::kSphereInertia : icedem::kDiscInertia;
+  else inertia_factor = (inertia_kind == INERTIA_SPHERE) ? icedem::kSphereInertia : icedem::kDiscInertia;
   // the integrator's disc keyword is not visible here: without keyword inertia, the time-step check
   // takes the smaller, sphere inertia, which bounds the step under either integrator
-  dt_inertia_factor = inertia_kind < 0 ? icedem::kSphereInertia : inertia_factor;
+  dt_inertia_factor = inertia_kind == INERTIA_DEFAULT ? icedem::kSphereInertia : inertia_factor;
 
   damp_flag = 0;
   iso_all = 1;
@@ -283,7 +283,7 @@ void BondIceBeam::init_style()
     inv_sigma_t[t] = 1.0 / sigma_t[t];
     inv_tau_s[t] = 1.0 / tau_s[t];
     if (zeta[t] > 0.0) damp_flag = 1;
-    if (section_kind[t] == 2 && sec_a[t] != sec_b[t]) iso_all = 0;
+    if (section_kind[t] == SECTION_RECT && sec_a[t] != sec_b[t]) iso_all = 0;
   }
   if (damp_flag && !comm->ghost_velocity)
     error->all(FLERR,
@@ -545,8 +545,8 @@ void BondIceBeam::write_data(FILE *fp)
   for (int i = 1; i <= atom->nbondtypes; i++) {
     std::string line = fmt::format("{} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g}", i, E[i], nu[i], sigma_t[i],
                                    tau_s[i], zeta[i]);
-    if (section_kind[i] == 1) line += fmt::format(" section circle {:.17g}", sec_a[i]);
-    else if (section_kind[i] == 2) line += fmt::format(" section rect {:.17g} {:.17g}", sec_a[i], sec_b[i]);
+    if (section_kind[i] == SECTION_CIRCLE) line += fmt::format(" section circle {:.17g}", sec_a[i]);
+    else if (section_kind[i] == SECTION_RECT) line += fmt::format(" section rect {:.17g} {:.17g}", sec_a[i], sec_b[i]);
     fprintf(fp, "%s\n", line.c_str());
   }
 }

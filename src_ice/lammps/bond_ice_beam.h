@@ -72,12 +72,16 @@ class BondIceBeam : public Bond, public IceBreakSource {
  protected:
   // per bond type
   double *E = nullptr, *nu = nullptr, *sigma_t = nullptr, *tau_s = nullptr, *zeta = nullptr;
-  int *section_kind = nullptr;    // 0 circle of radius min(r_i, r_j), 1 circle R, 2 rect W x H
+  // section of a bond type (an int per type, as restart files store it)
+  enum SectionKind { SECTION_MIN_RADIUS = 0, SECTION_CIRCLE = 1, SECTION_RECT = 2 };
+  int *section_kind = nullptr;    // SECTION_MIN_RADIUS: circle of radius min(r_i, r_j)
+  // moment of inertia the bond assumes for damping and the critical step (keyword inertia)
+  enum InertiaKind { INERTIA_DEFAULT = -1, INERTIA_SPHERE = 0, INERTIA_DISC = 1 };
   double *sec_a = nullptr, *sec_b = nullptr;
   double *inv_sigma_t = nullptr, *inv_tau_s = nullptr;    // set at init
 
   // settings
-  int break_flag = 1, timoshenko_flag = 0, dtcheck_flag = 1, inertia_kind = -1, simd_flag = 1;
+  int break_flag = 1, timoshenko_flag = 0, dtcheck_flag = 1, inertia_kind = INERTIA_DEFAULT, simd_flag = 1;
   double up[3] = {0.0, 0.0, 1.0};
 
   // chosen at init

@@ -142,7 +142,7 @@ ICEDEM_HOT void BondIceBeam::eval_body(int eflag)
     const double *s = &vals[i][slot[n] * NV];
     const bool i_first = tag[i] < tag[j];
     const int a = i_first ? i : j, b = i_first ? j : i;
-    const bool iso = DIM3 ? (iso_all || kind[type] != 2 || sec_a[type] == sec_b[type]) : true;
+    const bool iso = DIM3 ? (iso_all || kind[type] != SECTION_RECT || sec_a[type] == sec_b[type]) : true;
 
     Eval e;
     evaluate<DIM3, DAMP, BREAK>(s, x[a], x[b], orient[a], orient[b], v[a], v[b], omega[a], omega[b], iso, e,

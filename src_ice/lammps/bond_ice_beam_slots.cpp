@@ -164,9 +164,9 @@ void BondIceBeam::fill_constants(int type, int a, int b, double *s) const
   const double *rmass = atom->rmass;
   const double L0 = s[R0];
   icedem::Section sec;
-  if (section_kind[type] == 2) sec = icedem::rect_section(sec_a[type], sec_b[type], nu[type]);
+  if (section_kind[type] == SECTION_RECT) sec = icedem::rect_section(sec_a[type], sec_b[type], nu[type]);
   else {
-    const double R = (section_kind[type] == 1) ? sec_a[type]
+    const double R = (section_kind[type] == SECTION_CIRCLE) ? sec_a[type]
                                                 : (radius[a] < radius[b] ? radius[a] : radius[b]);
     if (R <= 0.0)
       error->one(FLERR, "Bond style ice/beam: bond {}-{} joins a particle of zero radius; give 'section'",
@@ -254,7 +254,7 @@ int BondIceBeam::local_state(int n, double *out)
   if (s[R0] == 0.0) return 0;
   const int a = tag[i] < tag[j] ? i : j, b = (a == i) ? j : i;
   double **x = atom->x, **v = atom->v, **omega = atom->omega, **quat = atom->quat;
-  const bool iso = section_kind[type] != 2 || sec_a[type] == sec_b[type];
+  const bool iso = section_kind[type] != SECTION_RECT || sec_a[type] == sec_b[type];
   Eval e;
   const icedem::Rot3 ra = icedem::rotation_matrix(icedem::quat_from_array(quat[a]));
   const icedem::Rot3 rb = icedem::rotation_matrix(icedem::quat_from_array(quat[b]));
