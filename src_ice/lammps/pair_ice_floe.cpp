@@ -27,13 +27,12 @@
 using namespace LAMMPS_NS;
 using icedem::Vec3;
 
-PairIceFloe::PairIceFloe(LAMMPS *lmp) : PairIceContact(lmp, "ice/floe")
+PairIceFloe::PairIceFloe(LAMMPS *lmp) :
+    PairIceBase(lmp, "ice/floe", "ICE_FLOE_HISTORY", F_NHIST, FAILURE_COEFFICIENT)
 {
   IceCite::add(lmp, IceCite::FLOE_CONTACT);
   strength_label = "fracture toughness K_Ic";
   strength_symbol = "K_Ic";
-  delete history;
-  history = new ContactHistory(lmp, style_name, "ICE_FLOE_HISTORY", F_NHIST);
   overlap_exempt_column = 4;    // single()'s failed flag: failed contacts overlap by design
   comm_forward = 2;    // thickness, and radius when ridging
 }
@@ -155,7 +154,7 @@ double PairIceFloe::stiffness_bound(int i, int j)
 // failed at as its offset, so no bound is promised (0). Collective: reduces the radii.
 void PairIceFloe::fill_overlap_bound()
 {
-  PairIceContact::fill_overlap_bound();
+  reset_overlap_bound(GEOMETRIC_OVERLAP_BOUND);
   const int n = atom->ntypes;
   auto *loc = new double[n + 1];
   auto *rmin = new double[n + 1];
@@ -303,7 +302,7 @@ template <int FRICTION, int RIDGE, int HEAL, int BONDS> void PairIceFloe::eval_f
         p.wb = omega[b][2];
       }
       p.meff = icedem::effective_mass(rmass[a], rmass[b]);
-      const icedem::FloeCoeff law{c.E, c.ktr, c.mu, c.strength, c.zeta, rho_w, rho_i, gravity, tau};
+      const icedem::FloeCoeff law{c.E, c.ktr, c.mu, c.K_Ic, c.zeta, rho_w, rho_i, gravity, tau};
 
       double *hi = history->touch(i, tag[j], hint[2 * jj]);
       double *hj = j < nlocal ? history->touch(j, tag[i], hint[2 * jj + 1]) : nullptr;
@@ -404,7 +403,7 @@ double PairIceFloe::single(int i, int j, int itype, int jtype, double rsq, doubl
   icedem::FloeHistory hist;
   if (h) hist = icedem::FloeHistory{Vec3{h[F_XI0], h[F_XI1], 0.0}, h[F_DELTA_P], h[F_FAILED] != 0.0,
                                     h[F_AREA], h[F_TFAIL]};
-  const icedem::FloeCoeff law{c.E, c.ktr, c.mu, c.strength, c.zeta, rho_w, rho_i, gravity, heal_tau};
+  const icedem::FloeCoeff law{c.E, c.ktr, c.mu, c.K_Ic, c.zeta, rho_w, rho_i, gravity, heal_tau};
   const icedem::FloeForces out = floe_law(law_features, law, p, hist);
   fforce = out.fn / p.r;
   svector[0] = out.fn;
@@ -448,5 +447,5 @@ void PairIceFloe::read_restart_settings(FILE *fp)
 
 double PairIceFloe::memory_usage()
 {
-  return PairIceContact::memory_usage() + static_cast<double>(nmax_ridge) * sizeof(double);
+  return PairIceBase::memory_usage() + static_cast<double>(nmax_ridge) * sizeof(double);
 }

@@ -15,11 +15,11 @@
 #ifndef ICEDEM_PAIR_ICE_FLOE_H
 #define ICEDEM_PAIR_ICE_FLOE_H
 
-#include "pair_ice_contact.h"
+#include "pair_ice_base.h"
 
 namespace LAMMPS_NS {
 
-class PairIceFloe : public PairIceContact {
+class PairIceFloe : public PairIceBase {
  public:
   PairIceFloe(class LAMMPS *);
   ~PairIceFloe() override;
