@@ -15,6 +15,8 @@
 
 #include "pair.h"
 
+#include "core/vec3.h"
+
 #include <string>
 
 namespace LAMMPS_NS {
@@ -99,6 +101,30 @@ class PairIceBase : public Pair {
   void parse_coeff_values(int narg, char **arg, const char *strength_name, double values[5]);
   static bool bonded(int i, int j, const int *num_bond, int *const *bond_type,
                      tagint *const *bond_atom, const tagint *tag);
+  // one touching pair as the contact loop hands it to a style's law: local indices, the lower-ID
+  // atom a and the other b, |x_i - x_j|^2, d = x_a - x_b, the history rows of both owners (hj:
+  // none for a ghost j)
+  struct Touch {
+    int i = 0, j = 0, a = 0, b = 0;
+    bool swap = false;
+    double rsq = 0.0;
+    icedem::Vec3 d;
+    double *hi = nullptr, *hj = nullptr;
+  };
+  // what a law returns: the force on a (-f on b), the torques on a and b, the elastic energy, and
+  // the states the counters count (marked: plastic for ice/contact, failed for ice/floe)
+  struct Action {
+    icedem::Vec3 f, tq_a, tq_b;
+    double energy = 0.0;
+    bool marked = false, sliding = false;
+  };
+  struct Counts {
+    double contacts = 0.0, marked = 0.0, sliding = 0.0;
+  };
+  // the loop over the neighbour list of both styles (pair_ice_loop.h); TORQUE: the law has
+  // torques; DIM3: 3D (else the plan view: x, y and the spin about z)
+  template <bool HISTORY, bool BONDS, bool TORQUE, bool DIM3, class Law> Counts contact_loop(Law law);
+
   // start of single(): clears svector and fforce; true when i and j touch and no intact bond
   // joins them (the rule compute() applies)
   bool single_in_contact(int i, int j, double rsq, double &fforce);

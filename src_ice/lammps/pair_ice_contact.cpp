@@ -9,6 +9,7 @@
 #include "ice_cite.h"
 #include "ice_dispatch.h"
 #include "ice_param.h"
+#include "pair_ice_loop.h"
 #include "core/block_contact.h"
 #include "core/contact.h"
 #include "fix_ice_velocities.h"
@@ -131,136 +132,57 @@ void PairIceContact::compute(int eflag, int vflag)
 
 template <int FRICTION, int PLASTIC, int ROLLING, int BONDS> void PairIceContact::eval()
 {
-  constexpr int HISTORY = FRICTION || PLASTIC;
-  double **x = atom->x, **v = vel, **f = atom->f;
-  double **omega = omg, **torque = atom->torque;
+  constexpr bool HISTORY = FRICTION || PLASTIC;
+  double **v = vel, **omega = omg;
   const double *radius = atom->radius, *rmass = atom->rmass;
   const int *type = atom->type;
-  const tagint *tag = atom->tag;
-  const int nlocal = atom->nlocal;
-  const int *num_bond = atom->num_bond;
-  int *const *bond_type = atom->bond_type;
-  tagint *const *bond_atom = atom->bond_atom;
   const bool update_history = !update->setupflag;
   const double dt = update->dt;
   const bool dim2 = domain->dimension == 2;
   const double t2d = thickness2d;
-  const double *special_lj = force->special_lj;
-  const int skip = skip_bonded;
 
-  double ncontact = 0.0, nplastic = 0.0, nsliding = 0.0;
-
-  const int inum = list->inum;
-  const int *ilist = list->ilist, *numneigh = list->numneigh;
-  int **firstneigh = list->firstneigh;
-
-  if (HISTORY) history->begin_step(list);
-
-  for (int ii = 0; ii < inum; ii++) {
-    const int i = ilist[ii];
-    const int *jlist = firstneigh[i];
-    const int jnum = numneigh[i];
-    const int itype = type[i];
-    short *hint = HISTORY ? history->hints(ii) : nullptr;
-    if (HISTORY)    // start loading the rows of i's current contact partners
-      for (int jj = 0; jj < jnum; jj++) {
-        const int j = jlist[jj] & NEIGHMASK;
-        if (j < nlocal && hint[2 * jj + 1] >= 0) history->prefetch(j, hint[2 * jj + 1]);
-      }
-    for (int jj = 0; jj < jnum; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      const double dx0 = x[i][0] - x[j][0], dy0 = x[i][1] - x[j][1], dz0 = x[i][2] - x[j][2];
-      const double rsq = dx0 * dx0 + dy0 * dy0 + dz0 * dz0;
-      const double radsum = radius[i] + radius[j];
-      if (rsq >= radsum * radsum) {
-        if (HISTORY) {
-          history->release(i, tag[j], hint[2 * jj]);
-          if (j < nlocal) history->release(j, tag[i], hint[2 * jj + 1]);
-        }
-        continue;
-      }
-      if (BONDS) {
-        const int sb = (jlist[jj] >> SBBITS) & 3;
-        if (sb && special_lj[sb] == 0.0) continue;
-        if (skip && bonded(i, j, num_bond, bond_type, bond_atom, tag)) continue;
-      }
-      if (tag[i] == tag[j]) continue;
-      if (HISTORY && j < nlocal) history->prefetch(j, hint[2 * jj + 1]);
-
-      // compute from the lower-tag atom's side, so every owner does the same arithmetic
-      const bool swap = tag[i] > tag[j];
-      const int a = swap ? j : i, b = swap ? i : j;
-      const icedem::BlockCoeff &law = laws[itype][type[j]];
-      const Vec3 d{x[a][0] - x[b][0], x[a][1] - x[b][1], x[a][2] - x[b][2]};
-      const double r = std::sqrt(rsq);
-      const double rinv = 1.0 / r;
-      const Vec3 nrm = rinv * d;
-      const double ra = radius[a], rb = radius[b];
-      const double delta = radsum - r;
-      icedem::BlockPair p;
-      p.n = nrm;
-      p.rsq = rsq;
-      p.rinv = rinv;
-      p.ra = ra;
-      p.rb = rb;
-      p.delta = delta;
-      p.depth_2d = dim2 ? (t2d > 0.0 ? t2d : 2.0 * std::min(ra, rb)) : 0.0;
-      p.dv = Vec3{v[a][0] - v[b][0], v[a][1] - v[b][1], v[a][2] - v[b][2]};
-      if (FRICTION || ROLLING) {
-        p.wa = icedem::from_array(omega[a]);
-        p.wb = icedem::from_array(omega[b]);
-      }
-      p.meff = icedem::effective_mass(rmass[a], rmass[b]);
-
-      double *hi = nullptr, *hj = nullptr;
-      icedem::BlockHistory h;
-      if (HISTORY) {
-        hi = history->touch(i, tag[j], hint[2 * jj]);
-        if (j < nlocal) hj = history->touch(j, tag[i], hint[2 * jj + 1]);
-        h.xi = Vec3{hi[H_XI0], hi[H_XI1], hi[H_XI2]};
-        h.delta_p = hi[H_DELTA_P];
-      }
-      const icedem::BlockForces out =
-          icedem::block_contact<FRICTION, PLASTIC, ROLLING>(law, p, h, dt, update_history);
-      if (HISTORY && update_history)
-        for (double *hs : {hi, hj}) {
-          if (!hs) continue;
-          hs[H_XI0] = h.xi.x;
-          hs[H_XI1] = h.xi.y;
-          hs[H_XI2] = h.xi.z;
-          hs[H_DELTA_P] = h.delta_p;
-          hs[H_PLASTIC] = out.on_cap ? 1.0 : 0.0;
-          hs[H_SLIDING] = out.sliding ? 1.0 : 0.0;
-        }
-      const Vec3 &fvec = out.f, &tq_a = out.torque_a, &tq_b = out.torque_b;
-      const bool on_cap = out.on_cap, sliding = out.sliding;
-
-      // force fvec and torque tq_a act on a; -fvec and tq_b on b
-      const double sgn = swap ? -1.0 : 1.0;
-      f[i][0] += sgn * fvec.x;
-      f[i][1] += sgn * fvec.y;
-      f[i][2] += sgn * fvec.z;
-      const Vec3 &ti = swap ? tq_b : tq_a;
-      const Vec3 &tj = swap ? tq_a : tq_b;
-      if (FRICTION || ROLLING) icedem::add_to_array(torque[i], ti);
-      const double w = j < nlocal ? 1.0 : 0.5;
-      if (j < nlocal) {
-        f[j][0] -= sgn * fvec.x;
-        f[j][1] -= sgn * fvec.y;
-        f[j][2] -= sgn * fvec.z;
-        if (FRICTION || ROLLING) icedem::add_to_array(torque[j], tj);
-      }
-      ncontact += w;
-      if (PLASTIC && on_cap) nplastic += w;
-      if (FRICTION && sliding) nsliding += w;
-
-      if (evflag) ev_tally_xyz(i, j, nlocal, 0, out.energy, 0.0, fvec.x, fvec.y, fvec.z, d.x, d.y, d.z);
+  const Counts n = contact_loop<HISTORY, BONDS, FRICTION || ROLLING, true>([&](const Touch &t) {
+    const int a = t.a, b = t.b;
+    const icedem::BlockCoeff &law = laws[type[t.i]][type[t.j]];
+    icedem::BlockPair p;
+    const double r = std::sqrt(t.rsq);
+    p.rinv = 1.0 / r;
+    p.n = p.rinv * t.d;
+    p.rsq = t.rsq;
+    p.ra = radius[a];
+    p.rb = radius[b];
+    p.delta = p.ra + p.rb - r;
+    p.depth_2d = dim2 ? (t2d > 0.0 ? t2d : 2.0 * std::min(p.ra, p.rb)) : 0.0;
+    p.dv = Vec3{v[a][0] - v[b][0], v[a][1] - v[b][1], v[a][2] - v[b][2]};
+    if (FRICTION || ROLLING) {
+      p.wa = icedem::from_array(omega[a]);
+      p.wb = icedem::from_array(omega[b]);
     }
-  }
-  if (HISTORY) history->end_step();
-  pvector[0] = ncontact;
-  pvector[1] = nplastic;
-  pvector[2] = nsliding;
+    p.meff = icedem::effective_mass(rmass[a], rmass[b]);
+
+    icedem::BlockHistory h;
+    if (HISTORY) {
+      h.xi = Vec3{t.hi[H_XI0], t.hi[H_XI1], t.hi[H_XI2]};
+      h.delta_p = t.hi[H_DELTA_P];
+    }
+    const icedem::BlockForces out =
+        icedem::block_contact<FRICTION, PLASTIC, ROLLING>(law, p, h, dt, update_history);
+    if (HISTORY && update_history)
+      for (double *hs : {t.hi, t.hj}) {
+        if (!hs) continue;
+        hs[H_XI0] = h.xi.x;
+        hs[H_XI1] = h.xi.y;
+        hs[H_XI2] = h.xi.z;
+        hs[H_DELTA_P] = h.delta_p;
+        hs[H_PLASTIC] = out.on_cap ? 1.0 : 0.0;
+        hs[H_SLIDING] = out.sliding ? 1.0 : 0.0;
+      }
+    return Action{out.f, out.torque_a, out.torque_b, out.energy, PLASTIC && out.on_cap,
+                  FRICTION && out.sliding};
+  });
+  pvector[0] = n.contacts;
+  pvector[1] = n.marked;
+  pvector[2] = n.sliding;
 }
 
 namespace {

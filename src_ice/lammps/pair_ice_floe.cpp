@@ -8,6 +8,7 @@
 #include "ice_cite.h"
 #include "ice_dispatch.h"
 #include "ice_param.h"
+#include "pair_ice_loop.h"
 #include "core/contact.h"
 #include "core/floe_contact.h"
 
@@ -223,139 +224,70 @@ void PairIceFloe::compute(int eflag, int vflag)
 
 template <int FRICTION, int RIDGE, int HEAL, int BONDS> void PairIceFloe::eval_floe()
 {
-  double **x = atom->x, **v = vel, **f = atom->f;
-  double **omega = omg, **torque = atom->torque;
-  double *radius = atom->radius;
-  const double *rmass = atom->rmass;
+  double **v = vel, **omega = omg;
+  const double *radius = atom->radius, *rmass = atom->rmass;
   const double *th = thickness;
   const int *type = atom->type;
-  const tagint *tag = atom->tag;
   const int nlocal = atom->nlocal;
-  const int *num_bond = atom->num_bond;
-  int *const *bond_type = atom->bond_type;
-  tagint *const *bond_atom = atom->bond_atom;
   const bool update_history = !update->setupflag;
   const double dt = update->dt;
   const double tau = heal_tau;
-  const double *special_lj = force->special_lj;
-  const int skip = skip_bonded;
   double *dA = ridge_area;
   if (RIDGE)
     for (int i = 0; i < nlocal; i++) dA[i] = 0.0;
 
-  double ncontact = 0.0, nfailed = 0.0, nsliding = 0.0;
-
-  const int inum = list->inum;
-  const int *ilist = list->ilist, *numneigh = list->numneigh;
-  int **firstneigh = list->firstneigh;
-
-  history->begin_step(list);
-
-  for (int ii = 0; ii < inum; ii++) {
-    const int i = ilist[ii];
-    const int *jlist = firstneigh[i];
-    const int jnum = numneigh[i];
-    const int itype = type[i];
-    short *hint = history->hints(ii);
-    for (int jj = 0; jj < jnum; jj++) {    // start loading the rows of i's current partners
-      const int j = jlist[jj] & NEIGHMASK;
-      if (j < nlocal && hint[2 * jj + 1] >= 0) history->prefetch(j, hint[2 * jj + 1]);
+  const Counts n = contact_loop<true, BONDS, FRICTION, false>([&](const Touch &t) {
+    const int a = t.a, b = t.b;
+    const Coeff &c = coeffs[type[t.i]][type[t.j]];
+    icedem::FloePair p;
+    p.r = std::sqrt(t.rsq);
+    p.n = (1.0 / p.r) * t.d;
+    p.ra = radius[a];
+    p.rb = radius[b];
+    p.delta = p.ra + p.rb - p.r;
+    p.ha = th[a];
+    p.hb = th[b];
+    p.dv = Vec3{v[a][0] - v[b][0], v[a][1] - v[b][1], 0.0};
+    if (FRICTION) {
+      p.wa = omega[a][2];
+      p.wb = omega[b][2];
     }
-    for (int jj = 0; jj < jnum; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      const double dx0 = x[i][0] - x[j][0], dy0 = x[i][1] - x[j][1];
-      const double rsq = dx0 * dx0 + dy0 * dy0;
-      const double radsum = radius[i] + radius[j];
-      if (rsq >= radsum * radsum) {
-        history->release(i, tag[j], hint[2 * jj]);
-        if (j < nlocal) history->release(j, tag[i], hint[2 * jj + 1]);
-        continue;
-      }
-      if (BONDS) {
-        const int sb = (jlist[jj] >> SBBITS) & 3;
-        if (sb && special_lj[sb] == 0.0) continue;
-        if (skip && bonded(i, j, num_bond, bond_type, bond_atom, tag)) continue;
-      }
-      if (tag[i] == tag[j]) continue;
-      if (j < nlocal) history->prefetch(j, hint[2 * jj + 1]);
+    p.meff = icedem::effective_mass(rmass[a], rmass[b]);
+    const icedem::FloeCoeff law{c.E, c.ktr, c.mu, c.K_Ic, c.zeta, rho_w, rho_i, gravity, tau};
 
-      // compute from the lower-tag floe's side, so every owner does the same arithmetic
-      const bool swap = tag[i] > tag[j];
-      const int a = swap ? j : i, b = swap ? i : j;
-      const Coeff &c = coeffs[itype][type[j]];
-      const Vec3 d{x[a][0] - x[b][0], x[a][1] - x[b][1], 0.0};
-      const double r = std::sqrt(rsq);
-      const Vec3 nrm = (1.0 / r) * d;
-      const double ra = radius[a], rb = radius[b];
-      const double delta = radsum - r;
-      icedem::FloePair p;
-      p.n = nrm;
-      p.r = r;
-      p.ra = ra;
-      p.rb = rb;
-      p.delta = delta;
-      p.ha = th[a];
-      p.hb = th[b];
-      p.dv = Vec3{v[a][0] - v[b][0], v[a][1] - v[b][1], 0.0};
-      if (FRICTION) {
-        p.wa = omega[a][2];
-        p.wb = omega[b][2];
-      }
-      p.meff = icedem::effective_mass(rmass[a], rmass[b]);
-      const icedem::FloeCoeff law{c.E, c.ktr, c.mu, c.K_Ic, c.zeta, rho_w, rho_i, gravity, tau};
-
-      double *hi = history->touch(i, tag[j], hint[2 * jj]);
-      double *hj = j < nlocal ? history->touch(j, tag[i], hint[2 * jj + 1]) : nullptr;
-      icedem::FloeHistory h{Vec3{hi[F_XI0], hi[F_XI1], 0.0}, hi[F_DELTA_P], hi[F_FAILED] != 0.0,
-                            hi[F_AREA], hi[F_TFAIL]};
-      const icedem::FloeForces out =
-          icedem::floe_contact<FRICTION, RIDGE, HEAL>(law, p, h, dt, update_history);
-      if (RIDGE && out.area_growth > 0.0) {
-        dA[i] += 0.5 * out.area_growth;
-        if (j < nlocal) dA[j] += 0.5 * out.area_growth;
-      }
-      if (update_history)
-        for (double *hs : {hi, hj}) {
-          if (!hs) continue;
-          if (FRICTION) {
-            hs[F_XI0] = h.xi.x;
-            hs[F_XI1] = h.xi.y;
-          }
-          hs[F_DELTA_P] = h.delta_p;
-          hs[F_FAILED] = h.failed;
-          hs[F_SLIDING] = out.sliding ? 1.0 : 0.0;
-          hs[F_AREA] = h.area;
-          hs[F_TFAIL] = h.tfail;
+    double *hi = t.hi;
+    icedem::FloeHistory h{Vec3{hi[F_XI0], hi[F_XI1], 0.0}, hi[F_DELTA_P], hi[F_FAILED] != 0.0,
+                          hi[F_AREA], hi[F_TFAIL]};
+    const icedem::FloeForces out = icedem::floe_contact<FRICTION, RIDGE, HEAL>(law, p, h, dt, update_history);
+    if (RIDGE && out.area_growth > 0.0) {
+      dA[t.i] += 0.5 * out.area_growth;
+      if (t.j < nlocal) dA[t.j] += 0.5 * out.area_growth;
+    }
+    if (update_history)
+      for (double *hs : {t.hi, t.hj}) {
+        if (!hs) continue;
+        if (FRICTION) {
+          hs[F_XI0] = h.xi.x;
+          hs[F_XI1] = h.xi.y;
         }
-
-      const Vec3 &fvec = out.f;
-      const double sgn = swap ? -1.0 : 1.0;
-      f[i][0] += sgn * fvec.x;
-      f[i][1] += sgn * fvec.y;
-      if (FRICTION) torque[i][2] += swap ? out.tz_b : out.tz_a;
-      const double w = j < nlocal ? 1.0 : 0.5;
-      if (j < nlocal) {
-        f[j][0] -= sgn * fvec.x;
-        f[j][1] -= sgn * fvec.y;
-        if (FRICTION) torque[j][2] += swap ? out.tz_a : out.tz_b;
+        hs[F_DELTA_P] = h.delta_p;
+        hs[F_FAILED] = h.failed;
+        hs[F_SLIDING] = out.sliding ? 1.0 : 0.0;
+        hs[F_AREA] = h.area;
+        hs[F_TFAIL] = h.tfail;
       }
-      ncontact += w;
-      if (out.failed) nfailed += w;
-      if (out.sliding) nsliding += w;
-
-      if (evflag) ev_tally_xyz(i, j, nlocal, 0, out.energy, 0.0, fvec.x, fvec.y, 0.0, d.x, d.y, 0.0);
-    }
-  }
-  history->end_step();
+    return Action{out.f, Vec3{0.0, 0.0, out.tz_a}, Vec3{0.0, 0.0, out.tz_b}, out.energy, out.failed,
+                  out.sliding};
+  });
 
   // volume-conserving ridging: the plan area each owned floe lost this step is applied at the
   // start of the next step (so that this step's forces, and a restart's setup, see one geometry)
   if (RIDGE && update_history)
     for (int i = 0; i < nlocal; i++)
       if (dA[i] > 0.0) history->state(i, ContactHistory::PENDING_AREA) += dA[i];
-  pvector[0] = ncontact;
-  pvector[1] = nfailed;
-  pvector[2] = nsliding;
+  pvector[0] = n.contacts;
+  pvector[1] = n.marked;
+  pvector[2] = n.sliding;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -1,0 +1,128 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   IceDEM: the contact loop of the pair styles ice/contact and ice/floe
+   (PairIceBase::contact_loop), included by their .cpp files only.
+
+   For every listed pair: the contact test (r < r_i + r_j), the end of a
+   contact that no longer touches, the bonded-pair rule, the lower-ID order
+   (docs/design.md, "The lower-tag rule"), the history rows of both owners;
+   then the style's law, and the scatter of its force and torques, the
+   counters and the energy and virial tallies.
+------------------------------------------------------------------------- */
+
+#ifndef ICEDEM_PAIR_ICE_LOOP_H
+#define ICEDEM_PAIR_ICE_LOOP_H
+
+#include "pair_ice_base.h"
+
+#include "contact_history.h"
+
+#include "atom.h"
+#include "force.h"
+#include "neigh_list.h"
+
+#include <cmath>
+
+namespace LAMMPS_NS {
+
+template <bool HISTORY, bool BONDS, bool TORQUE, bool DIM3, class Law>
+PairIceBase::Counts PairIceBase::contact_loop(Law law)
+{
+  double **x = atom->x, **f = atom->f, **torque = atom->torque;
+  const double *radius = atom->radius;
+  const tagint *tag = atom->tag;
+  const int nlocal = atom->nlocal;
+  const int *num_bond = atom->num_bond;
+  int *const *bond_type = atom->bond_type;
+  tagint *const *bond_atom = atom->bond_atom;
+  const double *special_lj = force->special_lj;
+  const int skip = skip_bonded;
+  Counts counts;
+
+  const int inum = list->inum;
+  const int *ilist = list->ilist, *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+
+  if (HISTORY) history->begin_step(list);
+
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const int *jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    short *hint = HISTORY ? history->hints(ii) : nullptr;
+    if (HISTORY)    // start loading the rows of i's current contact partners
+      for (int jj = 0; jj < jnum; jj++) {
+        const int j = jlist[jj] & NEIGHMASK;
+        if (j < nlocal && hint[2 * jj + 1] >= 0) history->prefetch(j, hint[2 * jj + 1]);
+      }
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double dx0 = x[i][0] - x[j][0], dy0 = x[i][1] - x[j][1];
+      const double dz0 = DIM3 ? x[i][2] - x[j][2] : 0.0;
+      const double rsq = DIM3 ? dx0 * dx0 + dy0 * dy0 + dz0 * dz0 : dx0 * dx0 + dy0 * dy0;
+      const double radsum = radius[i] + radius[j];
+      if (rsq >= radsum * radsum) {
+        if (HISTORY) {
+          history->release(i, tag[j], hint[2 * jj]);
+          if (j < nlocal) history->release(j, tag[i], hint[2 * jj + 1]);
+        }
+        continue;
+      }
+      if (BONDS) {
+        const int sb = (jlist[jj] >> SBBITS) & 3;
+        if (sb && special_lj[sb] == 0.0) continue;
+        if (skip && bonded(i, j, num_bond, bond_type, bond_atom, tag)) continue;
+      }
+      if (tag[i] == tag[j]) continue;
+      if (HISTORY && j < nlocal) history->prefetch(j, hint[2 * jj + 1]);
+
+      // compute from the lower-tag atom's side, so every owner does the same arithmetic
+      Touch t;
+      t.i = i;
+      t.j = j;
+      t.swap = tag[i] > tag[j];
+      t.a = t.swap ? j : i;
+      t.b = t.swap ? i : j;
+      t.rsq = rsq;
+      t.d = icedem::Vec3{x[t.a][0] - x[t.b][0], x[t.a][1] - x[t.b][1], DIM3 ? x[t.a][2] - x[t.b][2] : 0.0};
+      if (HISTORY) {
+        t.hi = history->touch(i, tag[j], hint[2 * jj]);
+        if (j < nlocal) t.hj = history->touch(j, tag[i], hint[2 * jj + 1]);
+      }
+      const Action act = law(t);
+
+      // force act.f and torque act.tq_a act on a; -act.f and act.tq_b on b
+      const icedem::Vec3 &fvec = act.f;
+      const double sgn = t.swap ? -1.0 : 1.0;
+      f[i][0] += sgn * fvec.x;
+      f[i][1] += sgn * fvec.y;
+      if (DIM3) f[i][2] += sgn * fvec.z;
+      const icedem::Vec3 &ti = t.swap ? act.tq_b : act.tq_a;
+      const icedem::Vec3 &tj = t.swap ? act.tq_a : act.tq_b;
+      if (TORQUE) {
+        if (DIM3) icedem::add_to_array(torque[i], ti);
+        else torque[i][2] += ti.z;
+      }
+      const double w = j < nlocal ? 1.0 : 0.5;
+      if (j < nlocal) {
+        f[j][0] -= sgn * fvec.x;
+        f[j][1] -= sgn * fvec.y;
+        if (DIM3) f[j][2] -= sgn * fvec.z;
+        if (TORQUE) {
+          if (DIM3) icedem::add_to_array(torque[j], tj);
+          else torque[j][2] += tj.z;
+        }
+      }
+      counts.contacts += w;
+      if (act.marked) counts.marked += w;
+      if (act.sliding) counts.sliding += w;
+
+      if (evflag) ev_tally_xyz(i, j, nlocal, 0, act.energy, 0.0, fvec.x, fvec.y, fvec.z, t.d.x, t.d.y, t.d.z);
+    }
+  }
+  if (HISTORY) history->end_step();
+  return counts;
+}
+
+}    // namespace LAMMPS_NS
+
+#endif
