@@ -24,7 +24,11 @@ def run(tmp_path, name, nprocs, env):
             + (workdir / "in.drop_drift").read_text())
     log = run_deck(text, workdir, nprocs, env)
     assert "ERROR" not in log
-    return read_last_frame(workdir / "drop_drift.dump")
+    dump = workdir / "drop_drift.dump"
+    header = next(line for line in dump.read_text().splitlines() if line.startswith("ITEM: ATOMS"))
+    columns = header.split()[2:]
+    frame = read_last_frame(dump)
+    return {name: frame[:, k] for k, name in enumerate(columns)}
 
 
 @pytest.fixture(scope="module")
@@ -35,10 +39,11 @@ def wheel_frame(tmp_path_factory):
 @pytest.mark.parametrize("nprocs", [1, 2, 4])
 def test_drop_drift_on_cluster_matches_wheel(tmp_path, wheel_frame, nprocs):
     got = run(tmp_path, "cluster", nprocs, cluster_env())
-    # columns: id radius xu yu zu vx vy vz
-    assert np.array_equal(got[:, :2], wheel_frame[:, :2])
-    assert wheel_frame[:, 5].min() > 0.05  # the current has carried every block along +x
+    assert got.keys() == wheel_frame.keys()
+    for name in ("id", "radius"):
+        assert np.array_equal(got[name], wheel_frame[name])
+    assert wheel_frame["vx"].min() > 0.05  # the current has carried every block along +x
     # The dump holds 12 significant digits (m, m/s of order 1); the runs differ only by round-off
     # (another compiler and engine build, other ranks), so they agree to that precision.
-    assert np.abs(got[:, 2:5] - wheel_frame[:, 2:5]).max() < 1e-9
-    assert np.abs(got[:, 5:8] - wheel_frame[:, 5:8]).max() < 1e-9
+    for name in ("xu", "yu", "zu", "vx", "vy", "vz"):
+        assert np.abs(got[name] - wheel_frame[name]).max() < 1e-9, name
