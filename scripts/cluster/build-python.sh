@@ -76,7 +76,8 @@ if [ ! -f "$src/python/setup.py" ] || [ ! -f "$src/src/version.h" ]; then
     || die "no LAMMPS source in $src and no tarball in $DIR/download to take python/ from"
   say "unpacking python/ and src/version.h from $tarball"
   mkdir -p "$src"
-  tar -xf "$tarball" -C "$src" --strip-components=1 --wildcards '*/python/*' '*/src/version.h'
+  tar -xf "$tarball" -C "$src" --strip-components=1 --wildcards --no-wildcards-match-slash \
+    '*/python' '*/src/version.h'
 fi
 version_h="$src/src/version.h"
 built="$(sed -n 's/.*Simulator - \(.*\)$/\1/p' <("$PREFIX/bin/lmp" -h) | head -n 1)"
