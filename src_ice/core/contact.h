@@ -18,6 +18,10 @@ namespace icedem {
 // R* = r1 r2 / (r1 + r2): effective radius of two touching spheres (Johnson 1985, eq. 4.7)
 inline double effective_radius(double r1, double r2) { return r1 * r2 / (r1 + r2); }
 
+// 1 + 1/k = 3.5: omega^2 of the tangential mode over k_t/m* for solid spheres (I = k m r^2, the
+// sphere's k = 2/5 is the smallest the integrators use): 1/m + r^2/I = (1 + 1/k)/m per sphere
+static constexpr double kTangentialModeFactor = 1.0 + 1.0 / kSphereInertia;
+
 // m* = m1 m2 / (m1 + m2): reduced mass of the two-body normal oscillator
 inline double effective_mass(double m1, double m2) { return m1 * m2 / (m1 + m2); }
 
@@ -29,27 +33,6 @@ inline double tangential_stiffness_ratio(double nu) { return 2.0 * (1.0 - nu) / 
 
 // gamma = 2 zeta sqrt(k m*): dashpot coefficient of a linear oscillator with damping ratio zeta
 inline double dashpot(double zeta, double k, double m) { return 2.0 * zeta * std::sqrt(k * m); }
-
-// e = exp(-zeta pi / sqrt(1 - zeta^2)): restitution of a linear spring-dashpot contact, zeta < 1
-// (e.g. Schwager & Poeschel 2007); contact ends when the overlap returns to zero
-inline double restitution_linear(double zeta)
-{
-  return zeta >= 1.0 ? 0.0 : std::exp(-zeta * kPi / std::sqrt(1.0 - zeta * zeta));
-}
-
-// t_c = pi / (omega_0 sqrt(1 - zeta^2)): duration of that contact, omega_0 = sqrt(k/m*)
-inline double contact_duration_linear(double zeta, double k, double m)
-{
-  return kPi / (std::sqrt(k / m) * std::sqrt(1.0 - zeta * zeta));
-}
-
-// a^2 = r1^2 - x^2, x = (d^2 + r1^2 - r2^2) / (2d): squared radius of the circle (3D) or half
-// chord (2D) where two spheres/discs at centre distance d intersect (lens geometry)
-inline double contact_radius_sq(double r1, double r2, double d)
-{
-  const double x = (d * d + r1 * r1 - r2 * r2) / (2.0 * d);
-  return std::max(0.0, r1 * r1 - x * x);
-}
 
 // the same a^2 from d^2 and 1/d (no division, for the inner loop)
 inline double contact_radius_sq_inv(double r1, double r2, double d2, double dinv)

@@ -112,22 +112,18 @@ inline double implicit_drag(double v0, double fo, double gsum, double ssum, doub
   return ssum - gsum * v1;
 }
 
-// Closed-form coast-down of m dv/dt = -c |v| v: v(t) = v0 / (1 + c |v0| t / m).
-inline double coast_down_velocity(double v0, double c_over_m, double t)
+// gamma = rho_w C_h S_wet |du_h|: skin-drag rate of the ice-ocean stress tau = rho_w C_h |du| du
+// on the wetted surface, parallel to the water surface (du_h: the horizontal relative velocity)
+inline double skin_drag_rate(double rho, double ch, double wetted, double du_h)
 {
-  return v0 / (1.0 + c_over_m * std::fabs(v0) * t);
+  return rho * ch * wetted * du_h;
 }
 
-// Terminal speed of m g = c v^2: v_t = sqrt(m g / c).
-inline double terminal_speed(double force, double c)
+// gamma = 0.5 rho_w C_r S_wet L^3 |omega|: rate of the rotational drag torque T = -gamma omega, a
+// quadratic drag 0.5 rho_w C_r (omega L)^2 on the wetted surface at lever arm L
+inline double rotational_drag_rate(double rho, double cr, double wetted, double lever, double omega_abs)
 {
-  return std::sqrt(force / c);
-}
-
-// Explicit stability limit of quadratic drag, dt_max = m / (c |du|) (forward Euler overshoots beyond it).
-inline double explicit_drag_limit(double mass, double c, double du)
-{
-  return mass / (c * std::fabs(du));
+  return 0.5 * rho * cr * wetted * lever * lever * lever * omega_abs;
 }
 
 }    // namespace icedem

@@ -8,10 +8,11 @@
 ------------------------------------------------------------------------- */
 
 #include "bond_ice_beam.h"
+#include "bond_ice_beam_kernel.h"
 
 #include "core/beam.h"
-#include "fix_ice_beam_breaks.h"
 #include "fix_ice_store.h"
+#include "fix_ice_velocities.h"
 #include "ice_cite.h"
 #include "ice_param.h"
 
@@ -26,47 +27,34 @@
 #include "update.h"
 
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 #include <string>
+#include <vector>
 
 using namespace LAMMPS_NS;
 
 static const char *const STYLE = "Bond style ice/beam";
-using icedem::Quat;
-using icedem::Vec3;
+using LAMMPS_NS::IceBeamKernel::damping_of;
+using LAMMPS_NS::IceBeamKernel::stiffness_of;
 
 namespace {
 constexpr const char *STORE_ID = "ICE_BEAM_STATE";
 constexpr double NO_BONDS_DT = 1.0e300;    // critical step reported when no bond is intact
 
-icedem::BeamStiffness stiffness_of(const double *s)
+// fix styles of this host that integrate the particles' orientations (atom->quat) along with
+// their positions; any other time integrator leaves a bonded particle's frame fixed
+constexpr const char *ORIENTATION_INTEGRATORS[] = {"nve/bpm/sphere"};
+// fix styles that prescribe the motion (the user's to choose, as for a clamp): not integrators
+constexpr const char *PRESCRIBED_MOTION[] = {"move"};
+
+template <std::size_t N> bool style_in(const char *style, const char *const (&names)[N])
 {
-  icedem::BeamStiffness k;
-  k.k_a = s[BondIceBeam::KA];
-  k.k_t = s[BondIceBeam::KT];
-  k.kd_h = s[BondIceBeam::KDH];
-  k.ko_h = s[BondIceBeam::KOH];
-  k.kd_w = s[BondIceBeam::KDW];
-  k.ko_w = s[BondIceBeam::KOW];
-  return k;
+  for (const char *name : names)
+    if (utils::strmatch(style, fmt::format("^{}", name))) return true;
+  return false;
 }
 
-icedem::BeamDamping damping_of(const double *s)
-{
-  icedem::BeamDamping c;
-  c.c_a = s[BondIceBeam::CA];
-  c.c_s = s[BondIceBeam::CS];
-  c.c_r = s[BondIceBeam::CR];
-  c.c_t = s[BondIceBeam::CT];
-  return c;
-}
-
-// Result of evaluating one bond: generalised loads and, for the failure check, the stresses.
-struct Eval {
-  double N = 0.0, Mmax = 0.0, V = 0.0, T = 0.0, sigma = 0.0, tau = 0.0, energy = 0.0;
-  double f1[3] = {0.0, 0.0, 0.0};                       // force on particle 1 (lower tag)
-  double tq1[3] = {0.0, 0.0, 0.0}, tq2[3] = {0.0, 0.0, 0.0};
-};
 }    // namespace
 
 /* ---------------------------------------------------------------------- */
@@ -278,11 +266,11 @@ void BondIceBeam::init_style()
                "owners of a bond must see it break");
 
   dim3 = (domain->dimension == 3) ? 1 : 0;
-  if (inertia_kind < 0) inertia_factor = dim3 ? 0.4 : 0.5;
-  else inertia_factor = (inertia_kind == 0) ? 0.4 : 0.5;
+  if (inertia_kind < 0) inertia_factor = dim3 ? icedem::kSphereInertia : icedem::kDiscInertia;
+  else inertia_factor = (inertia_kind == 0) ? icedem::kSphereInertia : icedem::kDiscInertia;
   // the integrator's disc keyword is not visible here: without keyword inertia, the time-step check
   // takes the smaller, sphere inertia, which bounds the step under either integrator
-  dt_inertia_factor = inertia_kind < 0 ? 0.4 : inertia_factor;
+  dt_inertia_factor = inertia_kind < 0 ? icedem::kSphereInertia : inertia_factor;
 
   damp_flag = 0;
   iso_all = 1;
@@ -319,9 +307,11 @@ void BondIceBeam::init_style()
     error->all(FLERR, "Bond style ice/beam: fix {} holds {} values per atom, this run needs {}", STORE_ID,
                store->width(), width);
 
-  breaks = nullptr;
+  breaks.clear();
   for (auto *f : modify->get_fix_by_style("^ice/beam/breaks$"))
-    if (!breaks) breaks = dynamic_cast<FixIceBeamBreaks *>(f);
+    if (auto *b = dynamic_cast<IceBreakListener *>(f)) breaks.push_back(b);
+  velocities = damp_flag ? FixIceVelocities::use(lmp, "Bond style ice/beam") : nullptr;
+  if (update->whichflag == 1) check_orientation_integration();
 
   nslot = -1;    // remap the bond list at the first compute
   need_check = true;
@@ -331,503 +321,61 @@ void BondIceBeam::init_style()
 }
 
 /* ----------------------------------------------------------------------
-   slot of the bond (i, partner) in local atom i's bond list, -1 if absent
+   a run must turn the frames of the bonded particles it moves: every particle
+   with an intact bond (and each bond partner held on this rank) that a time
+   integrator moves must be in the group of an orientation integrator.
+   Particles no integrator moves (clamps) or whose motion a fix prescribes
+   keep their frame as their motion has it.
 ------------------------------------------------------------------------- */
 
-int BondIceBeam::find_slot(int i, tagint partner, int type) const
+void BondIceBeam::check_orientation_integration()
 {
-  const int nb = atom->num_bond[i];
-  const tagint *ba = atom->bond_atom[i];
-  const int *bt = atom->bond_type[i];
-  int any = -1;
-  for (int m = 0; m < nb; m++) {
-    if (ba[m] != partner) continue;
-    if (bt[m] == type) return m;
-    if (any < 0) any = m;
+  const auto &fixes = modify->get_fix_list();
+  const int nfix = static_cast<int>(fixes.size());
+  int moved = 0, turned = 0;
+  auto integrator = [](const Fix *f) { return f->time_integrate && !style_in(f->style, PRESCRIBED_MOTION); };
+  for (const Fix *f : fixes) {
+    if (!integrator(f)) continue;
+    moved |= f->groupbit;
+    if (style_in(f->style, ORIENTATION_INTEGRATORS)) turned |= f->groupbit;
   }
-  return any;
-}
-
-/* ----------------------------------------------------------------------
-   map every bondlist entry to its slot; take the reference state of new bonds
-------------------------------------------------------------------------- */
-
-void BondIceBeam::map_slots()
-{
-  const int nb = neighbor->nbondlist;
-  int **bl = neighbor->bondlist;
-  if (nb > maxslot) {
-    maxslot = nb + nb / 4 + 16;
-    memory->destroy(slot);
-    memory->create(slot, maxslot, "bond:slot");
-  }
-  const tagint *tag = atom->tag;
-  double **vals = store->values;
-  for (int n = 0; n < nb; n++) {
-    const int i = bl[n][0], j = bl[n][1];
-    const int m = find_slot(i, tag[j], bl[n][2]);
-    if (m < 0)
-      error->one(FLERR, "Bond style ice/beam: bond {}-{} is not in the bond list of atom {}", tag[i], tag[j],
-                 tag[i]);
-    slot[n] = m;
-    if (bl[n][2] <= 0) continue;
-    const double *st = &vals[i][m * NV];
-    if (st[R0] == 0.0) {
-      set_reference(n);
-    } else {
-      const tagint t1 = tag[i] < tag[j] ? tag[i] : tag[j], t2 = tag[i] < tag[j] ? tag[j] : tag[i];
-      if (st[TAG1] != static_cast<double>(t1) || st[TAG2] != static_cast<double>(t2)) {
-        set_reference(n);
-        nreset++;
-      } else if (refresh_constants) {
-        // first mapping after init: constants from the current coefficients, same frame and L0
-        double sn[NV];
-        std::memcpy(sn, st, sizeof(sn));
-        const int a = tag[i] < tag[j] ? i : j, b = (a == i) ? j : i;
-        fill_constants(bl[n][2], a, b, sn);
-        write_state(n, sn);
-      }
-    }
-  }
-  nslot = nb;
-  slot_lastcall = neighbor->lastcall;
-  refresh_constants = false;
-}
-
-/* ----------------------------------------------------------------------
-   reference state of bondlist entry n from the current configuration,
-   written to both atoms' slots where they are owned
-------------------------------------------------------------------------- */
-
-void BondIceBeam::set_reference(int n)
-{
-  int **bl = neighbor->bondlist;
-  const int i = bl[n][0], j = bl[n][1], type = bl[n][2];
-  const tagint *tag = atom->tag;
-  const int a = (tag[i] < tag[j]) ? i : j;
-  const int b = (a == i) ? j : i;
-  double **x = atom->x;
-  double **quat = atom->quat;
-
-  double s[NV];
-  for (double &v : s) v = 0.0;
-
-  const Vec3 del{x[b][0] - x[a][0], x[b][1] - x[a][1], dim3 ? x[b][2] - x[a][2] : 0.0};
-  const double L0 = icedem::norm(del);
-  if (L0 <= 0.0)
-    error->one(FLERR, "Bond style ice/beam: bond {}-{} has zero length at setup", tag[a], tag[b]);
-
-  s[R0] = L0;
-  if (dim3) {
-    const icedem::BeamRef3 r = icedem::beam_reference_3d(del, icedem::quat_from_array(quat[a]),
-                                                         icedem::quat_from_array(quat[b]),
-                                                         Vec3{up[0], up[1], up[2]});
-    s[D1] = r.d1.x, s[D1 + 1] = r.d1.y, s[D1 + 2] = r.d1.z;
-    s[D2] = r.d2.x, s[D2 + 1] = r.d2.y, s[D2 + 2] = r.d2.z;
-    s[P1] = r.p1.x, s[P1 + 1] = r.p1.y, s[P1 + 2] = r.p1.z;
-    s[P2] = r.p2.x, s[P2 + 1] = r.p2.y, s[P2 + 2] = r.p2.z;
-  } else {
-    const double ex = del.x / L0, ey = del.y / L0;
-    const double qa[4] = {quat[a][0], 0.0, 0.0, -quat[a][3]};
-    const double qb[4] = {quat[b][0], 0.0, 0.0, -quat[b][3]};
-    icedem::rotate_2d(qa, ex, ey, s[D1], s[D1 + 1]);
-    icedem::rotate_2d(qb, ex, ey, s[D2], s[D2 + 1]);
-  }
-  s[TAG1] = static_cast<double>(tag[a]);
-  s[TAG2] = static_cast<double>(tag[b]);
-  fill_constants(type, a, b, s);
-  write_state(n, s);
-}
-
-/* ----------------------------------------------------------------------
-   write one bond's state to both owned atoms' slots
-------------------------------------------------------------------------- */
-
-void BondIceBeam::write_state(int n, const double *s)
-{
-  int **bl = neighbor->bondlist;
-  const int i = bl[n][0], j = bl[n][1], type = bl[n][2];
-  double **vals = store->values;
-  std::memcpy(&vals[i][slot[n] * NV], s, NV * sizeof(double));
-  if (j < atom->nlocal) {
-    const int mj = find_slot(j, atom->tag[i], type);
-    if (mj >= 0) std::memcpy(&vals[j][mj * NV], s, NV * sizeof(double));
-  }
-}
-
-/* ----------------------------------------------------------------------
-   stiffness, damping and failure constants of a bond of type `type` between
-   particles a (lower tag) and b, from its reference length s[R0] and the
-   current coefficients (so a changed bond_coeff acts from the next run on)
-------------------------------------------------------------------------- */
-
-void BondIceBeam::fill_constants(int type, int a, int b, double *s) const
-{
-  const double *radius = atom->radius;
-  const double *rmass = atom->rmass;
-  const double L0 = s[R0];
-  icedem::Section sec;
-  if (section_kind[type] == 2) sec = icedem::rect_section(sec_a[type], sec_b[type], nu[type]);
-  else {
-    const double R = (section_kind[type] == 1) ? sec_a[type]
-                                                : (radius[a] < radius[b] ? radius[a] : radius[b]);
-    if (R <= 0.0)
-      error->one(FLERR, "Bond style ice/beam: bond {}-{} joins a particle of zero radius; give 'section'",
-                 atom->tag[a], atom->tag[b]);
-    sec = icedem::circle_section(R, nu[type]);
-  }
-  const icedem::BeamStiffness k = icedem::beam_stiffness(E[type], nu[type], sec, L0, timoshenko_flag);
-  const double I1 = inertia_factor * rmass[a] * radius[a] * radius[a];
-  const double I2 = inertia_factor * rmass[b] * radius[b] * radius[b];
-  const icedem::BeamDamping c = icedem::beam_damping(zeta[type], k, L0, rmass[a], rmass[b], I1, I2, !dim3);
-  s[KA] = k.k_a;
-  s[KT] = k.k_t;
-  s[KDH] = k.kd_h;
-  s[KOH] = k.ko_h;
-  s[KDW] = k.kd_w;
-  s[KOW] = k.ko_w;
-  s[CA] = c.c_a;
-  s[CS] = c.c_s;
-  s[CR] = c.c_r;
-  s[CT] = c.c_t;
-  s[FA] = 1.0 / sec.A;
-  s[FH] = sec.c_h / sec.I_h;
-  s[FW] = sec.c_w / sec.I_w;
-  s[FS] = sec.alpha_s / sec.A;
-  s[FT] = sec.c_t / sec.J;
-}
-
-/* ----------------------------------------------------------------------
-   one bond: particle 1 = lower tag. Fills loads, stresses, force on 1 and torques.
-------------------------------------------------------------------------- */
-
-namespace {
-
-template <int DIM3, int DAMP, int STRESS>
-ICEDEM_HOT void evaluate(const double *s, const double *x1, const double *x2, const double *q1, const double *q2,
-                     const double *v1, const double *v2, const double *w1, const double *w2, bool iso,
-                     Eval &out, bool want_energy)
-{
-  const double L0 = s[BondIceBeam::R0];
-  const icedem::BeamStiffness k = stiffness_of(s);
-  if (DIM3) {
-    const Vec3 del{x2[0] - x1[0], x2[1] - x1[1], x2[2] - x1[2]};
-    // 3D: q1, q2 point at the particles' rotation matrices (row-major 3x3, rotation_matrix())
-    const icedem::Rot3 &ra = *reinterpret_cast<const icedem::Rot3 *>(q1);
-    const icedem::Rot3 &rb = *reinterpret_cast<const icedem::Rot3 *>(q2);
-    const Vec3 a1 = icedem::apply(ra, s + BondIceBeam::D1);
-    const Vec3 b1 = icedem::apply(ra, s + BondIceBeam::P1);
-    const Vec3 a2 = icedem::apply(rb, s + BondIceBeam::D2);
-    const Vec3 b2 = icedem::apply(rb, s + BondIceBeam::P2);
-    const icedem::BeamKinematics3 kin = icedem::beam_kinematics_3d(del, a1, a2, b1, b2, L0);
-    icedem::BeamRates3 rates;
-    icedem::BeamDamping c;
-    if (DAMP) {
-      c = damping_of(s);
-      const Vec3 v{v2[0] - v1[0], v2[1] - v1[1], v2[2] - v1[2]};
-      rates = icedem::beam_rates_3d(kin, v, icedem::from_array(w1), icedem::from_array(w2));
-    }
-    const icedem::BeamLoads3 l = icedem::beam_loads_3d(kin, rates, k, c, L0, iso);
-    out.N = l.N;
-    out.T = l.T;
-    if (STRESS) {
-      const Vec3 Msum = l.M1 + l.M2;
-      out.V = icedem::norm(Msum) * kin.invL;
-      const double m1 = icedem::dot(l.M1, l.M1), m2 = icedem::dot(l.M2, l.M2);
-      if (iso) {
-        out.Mmax = std::sqrt(m1 > m2 ? m1 : m2);
-        out.sigma = l.N * s[BondIceBeam::FA] + out.Mmax * s[BondIceBeam::FH];
-      } else {
-        // moment about the height axis b1 bends in the width plane (I_w), the rest in the height plane
-        const double h1 = icedem::dot(l.M1, kin.b1), h2 = icedem::dot(l.M2, kin.b1);
-        const double r1 = m1 - h1 * h1, r2 = m2 - h2 * h2;
-        const double s1 = std::sqrt(r1 > 0.0 ? r1 : 0.0) * s[BondIceBeam::FH] + std::fabs(h1) * s[BondIceBeam::FW];
-        const double s2 = std::sqrt(r2 > 0.0 ? r2 : 0.0) * s[BondIceBeam::FH] + std::fabs(h2) * s[BondIceBeam::FW];
-        if (STRESS == 2) out.Mmax = std::sqrt(m1 > m2 ? m1 : m2);
-        out.sigma = l.N * s[BondIceBeam::FA] + (s1 > s2 ? s1 : s2);
-      }
-      out.tau = out.V * s[BondIceBeam::FS] + std::fabs(l.T) * s[BondIceBeam::FT];
-    }
-    const icedem::BeamAction3 act = icedem::beam_action_3d(kin, l);
-    out.f1[0] = act.F1.x, out.f1[1] = act.F1.y, out.f1[2] = act.F1.z;
-    out.tq1[0] = act.tq1.x, out.tq1[1] = act.tq1.y, out.tq1[2] = act.tq1.z;
-    out.tq2[0] = act.tq2.x, out.tq2[1] = act.tq2.y, out.tq2[2] = act.tq2.z;
-    if (want_energy) out.energy = icedem::beam_energy_3d(kin, k, iso);
-  } else {
-    const double dx = x2[0] - x1[0], dy = x2[1] - x1[1];
-    double a1x, a1y, a2x, a2y;
-    icedem::rotate_2d(q1, s[BondIceBeam::D1], s[BondIceBeam::D1 + 1], a1x, a1y);
-    icedem::rotate_2d(q2, s[BondIceBeam::D2], s[BondIceBeam::D2 + 1], a2x, a2y);
-    const icedem::BeamKinematics2 kin = icedem::beam_kinematics_2d(dx, dy, a1x, a1y, a2x, a2y, L0);
-    icedem::BeamDamping c;
-    double vx = 0.0, vy = 0.0, om1 = 0.0, om2 = 0.0;
-    if (DAMP) {
-      c = damping_of(s);
-      vx = v2[0] - v1[0];
-      vy = v2[1] - v1[1];
-      om1 = w1[2];
-      om2 = w2[2];
-    }
-    const icedem::BeamLoads2 l = icedem::beam_loads_2d(kin, vx, vy, om1, om2, k, c, L0);
-    out.N = l.N;
-    if (STRESS) {
-      const double m1 = std::fabs(l.M1), m2 = std::fabs(l.M2);
-      out.Mmax = m1 > m2 ? m1 : m2;
-      out.V = std::fabs(l.M1 + l.M2) * kin.invL;
-      out.sigma = l.N * s[BondIceBeam::FA] + out.Mmax * s[BondIceBeam::FH];
-      out.tau = out.V * s[BondIceBeam::FS];
-    }
-    icedem::beam_action_2d(kin, l, out.f1[0], out.f1[1]);
-    out.f1[2] = 0.0;
-    out.tq1[0] = out.tq1[1] = out.tq2[0] = out.tq2[1] = 0.0;
-    out.tq1[2] = -l.M1;
-    out.tq2[2] = -l.M2;
-    if (want_energy) out.energy = icedem::beam_energy_2d(kin, k);
-  }
-}
-
-}    // namespace
-
-/* ---------------------------------------------------------------------- */
-
-void BondIceBeam::compute(int eflag, int vflag)
-{
-  ev_init(eflag, vflag);
-
-  if (neighbor->ago == 0 || neighbor->lastcall != slot_lastcall || neighbor->nbondlist != nslot)
-    map_slots();
-
-  if (need_check) {
-    need_check = false;
-    bigint all_reset = 0;
-    MPI_Allreduce(&nreset, &all_reset, 1, MPI_LMP_BIGINT, MPI_SUM, world);
-    nreset = 0;
-    if (all_reset > 0 && comm->me == 0)
-      error->warning(FLERR,
-                     "Bond style ice/beam: {} bond slots held the state of another bond (a bond list "
-                     "reordered, e.g. by delete_bonds remove); those bonds took a new reference state",
-                     all_reset);
-  }
-  if (dtcheck_flag && update->whichflag == 1 && update->dt != dt_checked) check_time_step();
-
-  (this->*kernel[evflag ? 1 : 0])(eflag);
-}
-
-/* ----------------------------------------------------------------------
-   the bond loop, one instantiation per (2D/3D, break, damping, energy/virial),
-   each compiled twice: for the baseline x86-64 and for AVX2+FMA. The choice is
-   made once in init_style (select_kernel), the same on every rank.
-------------------------------------------------------------------------- */
-
-#if defined(__GNUC__) && defined(__x86_64__)
-#define ICEDEM_HAVE_AVX2_CLONE 1
-#define ICEDEM_TARGET_AVX2 __attribute__((target("avx2,fma")))
-#else
-#define ICEDEM_HAVE_AVX2_CLONE 0
-#define ICEDEM_TARGET_AVX2
-#endif
-
-template <int DIM3, int BREAK, int DAMP, int EVFLAG> void BondIceBeam::eval(int eflag)
-{
-  eval_body<DIM3, BREAK, DAMP, EVFLAG>(eflag);
-}
-
-template <int DIM3, int BREAK, int DAMP, int EVFLAG> ICEDEM_TARGET_AVX2 void BondIceBeam::eval_avx2(int eflag)
-{
-  eval_body<DIM3, BREAK, DAMP, EVFLAG>(eflag);
-}
-
-template <int DIM3, int BREAK, int DAMP> void BondIceBeam::pick(bool avx2)
-{
-  if (avx2) {
-    kernel[0] = &BondIceBeam::eval_avx2<DIM3, BREAK, DAMP, 0>;
-    kernel[1] = &BondIceBeam::eval_avx2<DIM3, BREAK, DAMP, 1>;
-  } else {
-    kernel[0] = &BondIceBeam::eval<DIM3, BREAK, DAMP, 0>;
-    kernel[1] = &BondIceBeam::eval<DIM3, BREAK, DAMP, 1>;
-  }
-}
-
-void BondIceBeam::select_kernel()
-{
-  // AVX2+FMA only where every rank has it: both owners of a bond must round alike
-  int mine = 0;
-#if ICEDEM_HAVE_AVX2_CLONE
-  if (simd_flag) mine = (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) ? 1 : 0;
-#endif
-  int all = 0;
-  MPI_Allreduce(&mine, &all, 1, MPI_INT, MPI_MIN, world);
-  const bool v = all != 0;
-  const int choice = (dim3 << 3) | (break_flag << 2) | (damp_flag << 1) | (v ? 1 : 0);
-  if (choice != last_choice && comm->me == 0)
-    utils::logmesg(lmp, "Bond style ice/beam: {} loop, break {}, damping {}, {} build\n", dim3 ? "3D" : "2D",
-                   break_flag ? "yes" : "no", damp_flag ? "on" : "off", v ? "AVX2+FMA" : "baseline");
-  last_choice = choice;
-  if (dim3) {
-    if (break_flag) damp_flag ? pick<1, 1, 1>(v) : pick<1, 1, 0>(v);
-    else damp_flag ? pick<1, 0, 1>(v) : pick<1, 0, 0>(v);
-  } else {
-    if (break_flag) damp_flag ? pick<0, 1, 1>(v) : pick<0, 1, 0>(v);
-    else damp_flag ? pick<0, 0, 1>(v) : pick<0, 0, 0>(v);
-  }
-}
-
-template <int DIM3, int BREAK, int DAMP, int EVFLAG>
-ICEDEM_HOT void BondIceBeam::eval_body(int eflag)
-{
-  int **bl = neighbor->bondlist;
-  const int nb = neighbor->nbondlist;
-  const int nlocal = atom->nlocal;
-  const int newton_bond = force->newton_bond;
-  const tagint *tag = atom->tag;
-  double **x = atom->x, **v = atom->v, **omega = atom->omega, **quat = atom->quat;
-  double **f = atom->f, **torque = atom->torque;
-  double **vals = store->values;
-  const int *kind = section_kind;
-  double **orient = quat;
-  if (DIM3) {
-    // rotation matrix of every owned and ghost atom, once per step (each atom has several bonds)
-    const int nall = nlocal + atom->nghost;
-    if (nall > maxrot) {
-      maxrot = atom->nmax > nall ? atom->nmax : nall;
-      memory->destroy(rotm);
-      memory->create(rotm, maxrot, 9, "bond:rotm");
-    }
-    for (int k = 0; k < nall; k++) {
-      const icedem::Rot3 r = icedem::rotation_matrix(icedem::quat_from_array(quat[k]));
-      for (int c = 0; c < 9; c++) rotm[k][c] = r.m[c];
-    }
-    orient = rotm;
-  }
-
-  for (int n = 0; n < nb; n++) {
-    const int type = bl[n][2];
-    if (type <= 0) continue;
-    const int i = bl[n][0], j = bl[n][1];
-    const double *s = &vals[i][slot[n] * NV];
-    const bool i_first = tag[i] < tag[j];
-    const int a = i_first ? i : j, b = i_first ? j : i;
-    const bool iso = DIM3 ? (iso_all || kind[type] != 2 || sec_a[type] == sec_b[type]) : true;
-
-    Eval e;
-    evaluate<DIM3, DAMP, BREAK>(s, x[a], x[b], orient[a], orient[b], v[a], v[b], omega[a], omega[b], iso, e,
-                                EVFLAG && eflag);
-    if (BREAK) {
-      const double rs = e.sigma * inv_sigma_t[type], rt = e.tau * inv_tau_s[type];
-      if (rs >= 1.0 || rt >= 1.0) {
-        break_bond(n, rs > rt ? rs : rt);
-        continue;
-      }
-    }
-
-    // force on i (f1 acts on particle 1 = a)
-    const double sgn = i_first ? 1.0 : -1.0;
-    const double fi0 = sgn * e.f1[0], fi1 = sgn * e.f1[1], fi2 = sgn * e.f1[2];
-    const double *tqi = i_first ? e.tq1 : e.tq2;
-    const double *tqj = i_first ? e.tq2 : e.tq1;
-    f[i][0] += fi0;
-    f[i][1] += fi1;
-    f[i][2] += fi2;
-    torque[i][0] += tqi[0];
-    torque[i][1] += tqi[1];
-    torque[i][2] += tqi[2];
-    if (newton_bond || j < nlocal) {
-      f[j][0] -= fi0;
-      f[j][1] -= fi1;
-      f[j][2] -= fi2;
-      torque[j][0] += tqj[0];
-      torque[j][1] += tqj[1];
-      torque[j][2] += tqj[2];
-    }
-    if (EVFLAG)
-      ev_tally_xyz(i, j, nlocal, newton_bond, e.energy, fi0, fi1, fi2, x[i][0] - x[j][0], x[i][1] - x[j][1],
-                   x[i][2] - x[j][2]);
-  }
-}
-
-/* ----------------------------------------------------------------------
-   break bondlist entry n: bond type 0 in both owned atoms' lists and in the bondlist
-------------------------------------------------------------------------- */
-
-void BondIceBeam::break_bond(int n, double ratio)
-{
-  int **bl = neighbor->bondlist;
-  const int i = bl[n][0], j = bl[n][1], type = bl[n][2];
-  const tagint *tag = atom->tag;
-  const int nlocal = atom->nlocal;
-  bl[n][2] = 0;
-  atom->bond_type[i][slot[n]] = 0;
-  if (j < nlocal) {
-    const int mj = find_slot(j, tag[i], type);
-    if (mj >= 0) atom->bond_type[j][mj] = 0;
-  }
-  if (breaks && (j < nlocal || tag[i] < tag[j])) {
-    double **x = atom->x;
-    const double mid[3] = {0.5 * (x[i][0] + x[j][0]), 0.5 * (x[i][1] + x[j][1]), 0.5 * (x[i][2] + x[j][2])};
-    const tagint t1 = tag[i] < tag[j] ? tag[i] : tag[j];
-    const tagint t2 = tag[i] < tag[j] ? tag[j] : tag[i];
-    breaks->record(static_cast<double>(t1), static_cast<double>(t2), mid, ratio);
-  }
-}
-
-/* ----------------------------------------------------------------------
-   number of broken bonds held by local atoms, each counted at its lower tag
-------------------------------------------------------------------------- */
-
-int BondIceBeam::nbroken_local()
-{
-  int count = 0;
+  const int *mask = atom->mask;
   const int nlocal = atom->nlocal;
   const tagint *tag = atom->tag;
+  std::vector<int> culprit(nfix > 0 ? nfix : 1, 0);    // fixes that move such a particle
+  bigint nbad = 0;
+  tagint first = 0;
+  auto check = [&](int i) {
+    if (!(mask[i] & moved) || (mask[i] & turned)) return;
+    nbad++;
+    if (first == 0 || tag[i] < first) first = tag[i];
+    for (int k = 0; k < nfix; k++)
+      if (integrator(fixes[k]) && (mask[i] & fixes[k]->groupbit)) culprit[k] = 1;
+  };
   for (int i = 0; i < nlocal; i++)
-    for (int m = 0; m < atom->num_bond[i]; m++)
-      if (atom->bond_type[i][m] == 0 && tag[i] < atom->bond_atom[i][m]) count++;
-  return count;
-}
-
-/* ----------------------------------------------------------------------
-   state of bondlist entry n for compute ice/beam/local; returns 1 if this
-   rank counts the bond (each bond once over all ranks), else 0
-------------------------------------------------------------------------- */
-
-int BondIceBeam::local_state(int n, double *out)
-{
-  if (neighbor->ago == 0 || neighbor->lastcall != slot_lastcall || neighbor->nbondlist != nslot)
-    map_slots();
-  int **bl = neighbor->bondlist;
-  const int type = bl[n][2];
-  if (type <= 0) return 0;
-  const int i = bl[n][0], j = bl[n][1];
-  const tagint *tag = atom->tag;
-  if (!(j < atom->nlocal || tag[i] < tag[j])) return 0;
-  const double *s = &store->values[i][slot[n] * NV];
-  if (s[R0] == 0.0) return 0;
-  const int a = tag[i] < tag[j] ? i : j, b = (a == i) ? j : i;
-  double **x = atom->x, **v = atom->v, **omega = atom->omega, **quat = atom->quat;
-  const bool iso = section_kind[type] != 2 || sec_a[type] == sec_b[type];
-  Eval e;
-  const icedem::Rot3 ra = icedem::rotation_matrix(icedem::quat_from_array(quat[a]));
-  const icedem::Rot3 rb = icedem::rotation_matrix(icedem::quat_from_array(quat[b]));
-  if (dim3) {
-    // without damping the velocities need not be current on ghosts: evaluate elastically
-    if (damp_flag)
-      evaluate<1, 1, 2>(s, x[a], x[b], ra.m, rb.m, v[a], v[b], omega[a], omega[b], iso, e, false);
-    else
-      evaluate<1, 0, 2>(s, x[a], x[b], ra.m, rb.m, v[a], v[b], omega[a], omega[b], iso, e, false);
-  } else {
-    if (damp_flag)
-      evaluate<0, 1, 2>(s, x[a], x[b], quat[a], quat[b], v[a], v[b], omega[a], omega[b], iso, e, false);
-    else
-      evaluate<0, 0, 2>(s, x[a], x[b], quat[a], quat[b], v[a], v[b], omega[a], omega[b], iso, e, false);
-  }
-  out[0] = static_cast<double>(tag[a]);
-  out[1] = static_cast<double>(tag[b]);
-  out[2] = icedem::failure_ratio(e.sigma, e.tau, sigma_t[type], tau_s[type]);
-  out[3] = e.N;
-  out[4] = e.Mmax;
-  out[5] = e.V;
-  out[6] = e.T;
-  return 1;
+    for (int m = 0; m < atom->num_bond[i]; m++) {
+      if (atom->bond_type[i][m] <= 0) continue;
+      check(i);
+      const int j = atom->map(atom->bond_atom[i][m]);
+      if (j >= 0 && j < nlocal) check(j);
+    }
+  bigint nbad_all = 0;
+  MPI_Allreduce(&nbad, &nbad_all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (nbad_all == 0) return;
+  tagint first_all = 0;
+  const tagint mine = first > 0 ? first : MAXTAGINT;
+  MPI_Allreduce(&mine, &first_all, 1, MPI_LMP_TAGINT, MPI_MIN, world);
+  std::vector<int> culprit_all(culprit.size(), 0);
+  MPI_Allreduce(culprit.data(), culprit_all.data(), static_cast<int>(culprit.size()), MPI_INT, MPI_MAX, world);
+  std::string names;
+  for (int k = 0; k < nfix; k++)
+    if (culprit_all[k]) names += fmt::format("{}fix {} ({})", names.empty() ? "" : ", ", fixes[k]->id, fixes[k]->style);
+  std::string wanted;
+  for (const char *name : ORIENTATION_INTEGRATORS) wanted += fmt::format("{}fix {}", wanted.empty() ? "" : " or ", name);
+  error->all(FLERR,
+             "Bond style ice/beam: {} bonded particle(s) (e.g. atom {}) are moved by {}, which leaves their "
+             "orientation unchanged, so their bonds would resist no rotation; integrate them with {}",
+             nbad_all, first_all, names, wanted);
 }
 
 /* ----------------------------------------------------------------------
@@ -926,6 +474,7 @@ double BondIceBeam::equilibrium_distance(int /*type*/)
 
 void BondIceBeam::write_restart(FILE *fp)
 {
+  write_restart_settings(fp);
   const int np1 = atom->nbondtypes + 1;
   fwrite(&E[1], sizeof(double), np1 - 1, fp);
   fwrite(&nu[1], sizeof(double), np1 - 1, fp);
@@ -939,6 +488,7 @@ void BondIceBeam::write_restart(FILE *fp)
 
 void BondIceBeam::read_restart(FILE *fp)
 {
+  read_restart_settings(fp);
   allocate();
   const int nt = atom->nbondtypes;
   if (comm->me == 0) {

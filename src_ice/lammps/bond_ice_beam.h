@@ -13,10 +13,13 @@
 #define ICEDEM_BOND_ICE_BEAM_H
 
 #include "bond.h"
+#include "ice_beam_breaks.h"
+
+#include <vector>
 
 namespace LAMMPS_NS {
 
-class BondIceBeam : public Bond {
+class BondIceBeam : public Bond, public IceBreakSource {
  public:
   // layout of one bond slot in the ICE/STORE row of its atom (values per bond: NV)
   enum Slot {
@@ -64,7 +67,7 @@ class BondIceBeam : public Bond {
   double critical_timestep();                     // smallest 2/omega over the bonded lattice (collective)
   int local_state(int n, double *out);            // bondlist entry n -> ratio, N, M, V, T (0 if not counted)
   static constexpr int NLOCAL_OUT = 7;            // tag1 tag2 ratio N M V T
-  int nbroken_local();                            // broken bonds owned by this rank, counted once
+  int nbroken_local() override;                   // broken bonds owned by this rank, counted once
 
  protected:
   // per bond type
@@ -86,7 +89,9 @@ class BondIceBeam : public Bond {
   bool refresh_constants = true;    // recompute per-bond constants at the first mapping of a run
 
   class FixIceStore *store = nullptr;
-  class FixIceBeamBreaks *breaks = nullptr;
+  class FixIceVelocities *velocities = nullptr;    // with damping: the velocities of the last evaluation
+  double **vel = nullptr, **omg = nullptr;          // velocities the dashpots see this evaluation
+  std::vector<IceBreakListener *> breaks;   // every fix ice/beam/breaks, told of each break
 
   // bondlist entry -> slot in the owning atom's bond list
   int *slot = nullptr;
@@ -97,6 +102,7 @@ class BondIceBeam : public Bond {
   bigint nreset = 0;    // slots found holding another bond's state (reported once per run)
 
   void allocate();
+  void check_orientation_integration();
   void check_time_step();
   void map_slots();
   void set_reference(int n);
@@ -107,7 +113,6 @@ class BondIceBeam : public Bond {
   template <int DIM3, int BREAK, int DAMP, int EVFLAG> void eval(int eflag);
   template <int DIM3, int BREAK, int DAMP, int EVFLAG> void eval_avx2(int eflag);
   template <int DIM3, int BREAK, int DAMP, int EVFLAG> void eval_body(int eflag);
-  template <int DIM3, int BREAK, int DAMP> void pick(bool avx2);
   void select_kernel();
   void (BondIceBeam::*kernel[2])(int) = {nullptr, nullptr};    // [evflag]: the loop chosen at init
 };

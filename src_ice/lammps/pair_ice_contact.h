@@ -16,6 +16,8 @@
 
 #include "pair.h"
 
+#include "core/block_contact.h"
+
 #include <string>
 
 namespace LAMMPS_NS {
@@ -41,8 +43,6 @@ class PairIceContact : public Pair {
   void write_data(FILE *) override;
   void write_data_all(FILE *) override;
   void *extract(const char *, int &) override;
-  int pack_forward_comm(int, int *, double *, int, int *) override;
-  void unpack_forward_comm(int, int, double *) override;
   double memory_usage() override;
 
   // per type pair, the coefficients the inner loop reads (one cache line)
@@ -54,6 +54,7 @@ class PairIceContact : public Pair {
     double zeta = 0.0;      // damping ratio
     double nu = 0.0;        // Poisson ratio (kept for output)
     double sqrt_ktr = 0.0;  // sqrt(k_t/k_n): gamma_t = gamma_n sqrt(k_t/k_n) at equal m*
+    icedem::BlockCoeff law;    // ice/contact: the same values as the core law takes them
   };
 
   // history layout of one contact (after the partner tag)
@@ -74,13 +75,13 @@ class PairIceContact : public Pair {
   double *maxrad = nullptr;
 
   ContactHistory *history = nullptr;
+  class FixIceVelocities *velocities = nullptr;  // the velocities of the last evaluation
   double **vel = nullptr, **omg = nullptr;  // velocities the dashpots see (atom->v, or saved ones at setup)
-  enum { COMM_VELOCITIES = 0, COMM_FLOE = 1 };
-  int comm_mode = COMM_VELOCITIES;
   void prepare_velocities();
   int bonds_active = 0;     // a bonded system: special-weight and bond checks run per pair
   int skip_bonded = 0;      // bonded pairs are in the list: skip those joined by an intact bond
   int history_active = 0;   // friction or plasticity on: the history is kept
+  int law_features = 0;     // friction * 4 + plasticity * 2 + rolling: the law compute() runs
 
   typedef void (PairIceContact::*EvalFn)();
   EvalFn evalfn = nullptr;
