@@ -104,9 +104,10 @@ def main(argv=None):
     args = parser.parse_args(argv)
     instances = [parse_instance(words) for words in (args.instance or [[]])]
 
+    out = args.out.resolve()  # before the chdir below
     mpi, world, index, comm = world_and_split(len(instances))
     rank = comm.Get_rank() if comm is not None else 0
-    workdir = (args.out / f"instance-{index}").resolve()
+    workdir = out / f"instance-{index}"
     if rank == 0:
         workdir.mkdir(parents=True, exist_ok=True)
     if comm is not None:
@@ -122,7 +123,7 @@ def main(argv=None):
         world.Barrier()
     if (world.Get_rank() if world is not None else 0) == 0:
         for k, values in enumerate(instances):
-            done = json.loads((args.out / f"instance-{k}" / "result.json").read_text())
+            done = json.loads((out / f"instance-{k}" / "result.json").read_text())
             print(f"instance {k} ({values or 'deck defaults'}): {done['lammps_ranks']} of "
                   f"{done['world_ranks']} ranks, {done['steps']} steps, MPI: {done['mpi_library']}")
             for b in done["blocks"]:
