@@ -76,25 +76,26 @@ def defaults(deck) -> dict:
     return out
 
 
-def _command(nprocs, wrapper):
+def _command(nprocs, wrapper, env):
     if wrapper:
         # the engine itself, not the lmp-ice shell wrapper, so that a tool such as valgrind sees
         # only lmp; the library and plugin paths are those lmp-ice sets
         import lammps as lammps_module
         lmp = Path(lammps_module.__file__).resolve().parent / "lmp"
-        run_env = dict(os.environ)
+        run_env = dict(env)
         run_env["LD_LIBRARY_PATH"] = f"{Path(sys.prefix) / 'lib'}:{run_env.get('LD_LIBRARY_PATH', '')}"
         run_env["LAMMPS_PLUGIN_PATH"] = str(env.build_dir())
         run_env.setdefault("OMP_NUM_THREADS", "1")
         if nprocs != 1:
             raise ValueError("deck.run: a wrapper runs serial only")
         return list(wrapper) + [str(lmp)], run_env
-    return [str(LMP_ICE), "-np", str(nprocs)], dict(os.environ)
+    return [str(LMP_ICE), "-np", str(nprocs)], dict(env)
 
 
 def run(deck, workdir, variables: dict | None = None, nprocs: int = 1, *, text: str | None = None,
         timeout: float | None = None, log: str = "log.lammps", check: bool = True, nice: int = 0,
-        wrapper: list | None = None, args: list | None = None, cite: str | None = None) -> Result:
+        wrapper: list | None = None, args: list | None = None, cite: str | None = None,
+        env: dict | None = None) -> Result:
     """Run a deck in ``workdir`` (created) with ``-var`` settings on ``nprocs`` ranks.
 
     ``deck`` is a deck name or an input file; with ``text`` the input is that text instead,
@@ -102,6 +103,8 @@ def run(deck, workdir, variables: dict | None = None, nprocs: int = 1, *, text: 
     ``check``: raise :class:`RunFailed` when the run fails. ``nice``: run under nice -n N.
     ``wrapper``: words before lmp (valgrind; serial only). ``args``: more lmp arguments.
     ``cite``: write the papers of the styles used to this file (LAMMPS's -cite); default none.
+    ``env``: the environment of the run (default this process's; e.g. one that selects the
+    cluster build through ICEDEM_LMP and ICEDEM_MPIRUN, docs/install.md).
     """
     workdir = Path(workdir)
     workdir.mkdir(parents=True, exist_ok=True)
@@ -110,7 +113,7 @@ def run(deck, workdir, variables: dict | None = None, nprocs: int = 1, *, text: 
         input_file.write_text(text)
     else:
         input_file = path(deck).resolve()
-    cmd, run_env = _command(nprocs, wrapper)
+    cmd, run_env = _command(nprocs, wrapper, os.environ if env is None else env)
     cmd += (["-cite", cite] if cite else ["-nocite"])
     cmd += ["-in", str(input_file), "-log", log, "-screen", "none"]
     for key, value in (variables or {}).items():

@@ -7,14 +7,14 @@ scripts/lmp-ice and scripts/python-ice fall back to the venv's lmp, python and M
 """
 
 import os
-import subprocess
 from pathlib import Path
 
 import numpy as np
 import pytest
 
+from icedem import deck
+
 ROOT = Path(__file__).resolve().parents[2]
-LMP_ICE = ROOT / "scripts" / "lmp-ice"
 PYTHON_ICE = ROOT / "scripts" / "python-ice"
 
 if not os.environ.get("ICEDEM_CLUSTER"):
@@ -51,19 +51,13 @@ def wheel_env() -> dict:
 def run_deck(text: str, workdir: Path, nprocs: int, env: dict, expect_fail: bool = False,
              timeout: int = 300) -> str:
     """Run input text with scripts/lmp-ice on nprocs ranks in workdir; return the log text."""
-    workdir.mkdir(parents=True, exist_ok=True)
-    (workdir / "in.test").write_text(text)
-    cmd = [str(LMP_ICE), "-np", str(nprocs), "-nocite", "-in", "in.test", "-log", "log.lammps",
-           "-screen", "none"]
-    proc = subprocess.run(cmd, cwd=workdir, env=env, capture_output=True, text=True, timeout=timeout)
-    log_file = workdir / "log.lammps"
-    log = log_file.read_text() if log_file.exists() else ""
+    result = deck.run("test", workdir, nprocs=nprocs, text=text, timeout=timeout, env=env, check=False)
     if expect_fail:
-        assert proc.returncode != 0, f"the run was expected to fail:\n{log[-2000:]}"
-    elif proc.returncode != 0:
-        raise AssertionError(f"lmp-ice failed ({proc.returncode}) in {workdir}:\n{proc.stdout}\n"
-                             f"{proc.stderr}\n{log[-3000:]}")
-    return log
+        assert result.returncode != 0, f"the run was expected to fail:\n{result.log[-2000:]}"
+    elif result.returncode != 0:
+        raise AssertionError(f"lmp-ice failed ({result.returncode}) in {workdir}:\n{result.stdout}\n"
+                             f"{result.stderr}\n{result.log[-3000:]}")
+    return result.log
 
 
 def read_last_frame(path: Path) -> np.ndarray:

@@ -1,8 +1,8 @@
 """Bad input on the cluster build: every IceDEM style stops with a LAMMPS error naming itself on
 1, 2 and 4 Open MPI ranks (error->all on all ranks; never a hang or a crash).
 
-The styles are those of the README's style table; a style not yet registered by the plugin is
-skipped, so this file follows the styles as they land on main. Each area's own, more detailed
+The styles are those of the README's style table; one the plugin does not register fails the
+test (a broken build). Each area's own, more detailed
 bad-input tests that go through ``run_mpi`` run on the cluster build too (cluster_plugin.py).
 """
 
@@ -50,8 +50,7 @@ def registered(tmp_path_factory):
 @pytest.mark.parametrize("nprocs", [1, 2, 4])
 @pytest.mark.parametrize("kind,style,bad,message", CASES, ids=[f"{c[1]}-{i}" for i, c in enumerate(CASES)])
 def test_bad_input_stops_with_named_error(tmp_path, registered, kind, style, bad, message, nprocs):
-    if (kind, style) not in registered:
-        pytest.skip(f"{kind} style {style} is not registered by the plugin yet")
+    assert (kind, style) in registered, f"{kind} style {style} is not registered by the plugin"
     # timeout: a hung error path (one rank waiting in a collective) would run into it
     log = run_deck(BASE + bad, tmp_path, nprocs, cluster_env(), expect_fail=True, timeout=120)
     errors = [line for line in log.splitlines() if line.startswith("ERROR")]
