@@ -27,43 +27,23 @@ using namespace FixConst;
 
 static const char *const STYLE = "Fix ice/buoyancy";
 
-FixIceBuoyancy::FixIceBuoyancy(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg)
+FixIceBuoyancy::FixIceBuoyancy(LAMMPS *lmp, int narg, char **arg) :
+    FixIceWater(lmp, narg, arg, STYLE, 5,
+                "fix ID group ice/buoyancy rho_w level [g value] [axis y|z] [shape ...] [dtcheck yes|no]", 4)
 {
-  IceInput::require_si_units(lmp, STYLE);
-  IceCite::add(lmp, IceCite::WATER);
-  if (narg < 5)
-    error->all(FLERR, "{}: missing argument(s); expected 'fix ID group ice/buoyancy rho_w level "
-               "[g value] [axis y|z] [shape ...]', got {} argument(s) after the style", STYLE, narg - 3);
-  if (!atom->radius_flag || !atom->rmass_flag)
-    error->all(FLERR, "{} requires per-atom radius and mass (atom_style sphere or bpm/sphere); "
-               "atom style {} has none", STYLE, atom->atom_style);
-
-  dimension = domain->dimension;
-  axis = dimension == 3 ? 2 : 1;
-  rho_w.parse(lmp, STYLE, "water density rho_w (arg 4)", arg[3], IceParam::POSITIVE);
-  level.parse(lmp, STYLE, "water level (arg 5)", arg[4]);
-
   int iarg = 5;
   while (iarg < narg) {
     const std::string key = arg[iarg];
-    if (key == "g") {
-      if (iarg + 2 > narg) error->all(FLERR, "{}: keyword g needs a value", STYLE);
+    const int next = parse_water_keyword(narg, arg, iarg);
+    if (next != iarg) {
+      iarg = next;
+    } else if (key == "g") {
+      need_values(narg, arg, iarg, 1, "g");
       gravity.parse(lmp, STYLE, "keyword g", arg[iarg + 1], IceParam::NONNEGATIVE);
       iarg += 2;
-    } else if (key == "axis") {
-      if (iarg + 2 > narg) error->all(FLERR, "{}: keyword axis needs a value (y or z)", STYLE);
-      const std::string a = arg[iarg + 1];
-      if (a == "z" && dimension == 2)
-        error->all(FLERR, "{}: axis z is not allowed in a 2d simulation (the vertical is y)", STYLE);
-      if (a == "y") axis = 1;
-      else if (a == "z") axis = 2;
-      else error->all(FLERR, "{}: axis must be y or z, got '{}'", STYLE, a);
-      iarg += 2;
-    } else if (key == "shape") {
-      iarg = shape.parse(lmp, STYLE, narg, arg, iarg);
     } else if (key == "dtcheck") {
-      if (iarg + 2 > narg) error->all(FLERR, "{}: keyword dtcheck needs a value (yes or no)", STYLE);
-      dtcheck = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      need_values(narg, arg, iarg, 1, "yes or no");
+      dtcheck = IceInput::logical(lmp, STYLE, "keyword dtcheck", arg[iarg + 1]);
       iarg += 2;
     } else {
       error->all(FLERR, "{}: unknown keyword '{}'", STYLE, key);

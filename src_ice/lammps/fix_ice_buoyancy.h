@@ -12,13 +12,11 @@
 #ifndef ICEDEM_FIX_ICE_BUOYANCY_H
 #define ICEDEM_FIX_ICE_BUOYANCY_H
 
-#include "fix.h"
-#include "ice_param.h"
-#include "ice_shape.h"
+#include "fix_ice_water.h"
 
 namespace LAMMPS_NS {
 
-class FixIceBuoyancy : public Fix {
+class FixIceBuoyancy : public FixIceWater {
  public:
   FixIceBuoyancy(class LAMMPS *, int, char **);
   ~FixIceBuoyancy() override;
@@ -34,7 +32,6 @@ class FixIceBuoyancy : public Fix {
   void copy_arrays(int, int, int) override;
   void set_arrays(int) override;
   double memory_usage() override;
-  const IceShape &particle_shape() const { return shape; }
 
  private:
   static constexpr int NSUM = 4;    // energy, buoyant force, submerged measure, wet particles
@@ -48,12 +45,9 @@ class FixIceBuoyancy : public Fix {
   using ApplyFn = void (FixIceBuoyancy::*)();
   ApplyFn apply = nullptr;
 
-  IceParam rho_w, level, gravity;    // gravity: keyword g, if given
+  IceParam gravity;    // keyword g, if given
   const double *gvec = nullptr;      // fix gravity's acceleration vector, if any (at setup)
   bool warned_default_g = false;
-  IceShape shape;
-  int axis = 2;         // vertical axis: 1 (y) or 2 (z)
-  int dimension = 3;
   double sums[NSUM] = {0.0, 0.0, 0.0, 0.0};
   double sums_all[NSUM] = {0.0, 0.0, 0.0, 0.0};
   bool reduced = false;

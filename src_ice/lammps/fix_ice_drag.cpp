@@ -30,34 +30,22 @@ using namespace FixConst;
 
 static const char *const STYLE = "Fix ice/drag";
 
-FixIceDrag::FixIceDrag(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg)
+FixIceDrag::FixIceDrag(LAMMPS *lmp, int narg, char **arg) :
+    FixIceWater(lmp, narg, arg, STYLE, 6, "fix ID group ice/drag rho_w Cd level [keyword values ...]", 5)
 {
-  IceInput::require_si_units(lmp, STYLE);
-  IceCite::add(lmp, IceCite::WATER);
-  if (narg < 6)
-    error->all(FLERR, "{}: missing argument(s); expected 'fix ID group ice/drag rho_w Cd level "
-               "[keyword values ...]', got {} argument(s) after the style", STYLE, narg - 3);
-  if (!atom->radius_flag || !atom->rmass_flag)
-    error->all(FLERR, "{} requires per-atom radius and mass (atom_style sphere or bpm/sphere); "
-               "atom style {} has none", STYLE, atom->atom_style);
-
-  dimension = domain->dimension;
-  axis = dimension == 3 ? 2 : 1;
-  rho_w.parse(lmp, STYLE, "water density rho_w (arg 4)", arg[3], IceParam::POSITIVE);
   cd.parse(lmp, STYLE, "drag coefficient Cd (arg 5)", arg[4], IceParam::NONNEGATIVE);
-  level.parse(lmp, STYLE, "water level (arg 6)", arg[5]);
   for (auto &c : current) c.set_constant(0.0);
   for (auto &w : wind) w.set_constant(0.0);
 
   const char *const comp[3] = {"x", "y", "z"};
   int iarg = 6;
-  auto need = [&](const char *key, int n, const char *what) {
-    if (iarg + n >= narg)
-      error->all(FLERR, "{}: keyword {} needs {} value(s) ({}), got {}", STYLE, key, n, what, narg - iarg - 1);
-  };
+  auto need = [&](const char *, int n, const char *what) { need_values(narg, arg, iarg, n, what); };
   while (iarg < narg) {
     const std::string key = arg[iarg];
-    if (key == "current") {
+    const int next = parse_water_keyword(narg, arg, iarg);
+    if (next != iarg) {
+      iarg = next;
+    } else if (key == "current") {
       need("current", 3, "ux uy uz");
       for (int k = 0; k < 3; k++)
         current[k].parse(lmp, STYLE, fmt::format("current u{}", comp[k]), arg[iarg + 1 + k]);
@@ -80,17 +68,6 @@ FixIceDrag::FixIceDrag(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg)
       rotational = true;
       rot_cr.parse(lmp, STYLE, "rotational drag coefficient Cr", arg[iarg + 1], IceParam::NONNEGATIVE);
       iarg += 2;
-    } else if (key == "axis") {
-      need("axis", 1, "y or z");
-      const std::string a = arg[iarg + 1];
-      if (a == "z" && dimension == 2)
-        error->all(FLERR, "{}: axis z is not allowed in a 2d simulation (the vertical is y)", STYLE);
-      if (a == "y") axis = 1;
-      else if (a == "z") axis = 2;
-      else error->all(FLERR, "{}: axis must be y or z, got '{}'", STYLE, a);
-      iarg += 2;
-    } else if (key == "shape") {
-      iarg = shape.parse(lmp, STYLE, narg, arg, iarg);
     } else {
       error->all(FLERR, "{}: unknown keyword '{}'", STYLE, key);
     }

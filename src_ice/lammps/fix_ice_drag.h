@@ -13,9 +13,7 @@
 #ifndef ICEDEM_FIX_ICE_DRAG_H
 #define ICEDEM_FIX_ICE_DRAG_H
 
-#include "fix.h"
-#include "ice_param.h"
-#include "ice_shape.h"
+#include "fix_ice_water.h"
 
 #include <string>
 
@@ -23,7 +21,7 @@ namespace LAMMPS_NS {
 
 class FixIceVelocities;
 
-class FixIceDrag : public Fix {
+class FixIceDrag : public FixIceWater {
  public:
   FixIceDrag(class LAMMPS *, int, char **);
   void post_constructor() override;
@@ -46,12 +44,9 @@ class FixIceDrag : public Fix {
   ApplyFn apply = nullptr;
   void check_shape_matches_buoyancy();
 
-  IceParam rho_w, cd, level, current[3];
+  IceParam cd, current[3];
   IceParam rho_air, cd_air, wind[3], skin_ch, rot_cr;
-  IceShape shape;
   bool air = false, skin = false, rotational = false;
-  int axis = 2;
-  int dimension = 3;
   FixIceVelocities *velocities = nullptr;    // the velocities of the last evaluation (setup)
   double total[3] = {0.0, 0.0, 0.0};
   double total_all[3] = {0.0, 0.0, 0.0};

@@ -237,7 +237,7 @@ def test_buoyancy_keywords_still_parse_with_dtcheck(make_lmp):
     lmp.commands_string(buoyancy_deck(0.1, "g 9.81 axis z dtcheck yes") + "run 2\n")
     assert lmp.get_thermo("step") == 2
     msg = lammps_error(make_lmp(), buoyancy_deck(0.1, "dtcheck") + "run 1\n")
-    assert "dtcheck needs a value" in msg
+    assert "keyword dtcheck needs 1 value(s)" in msg
 
 
 @pytest.mark.parametrize("ranks", [2, 4])
