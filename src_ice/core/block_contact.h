@@ -11,9 +11,12 @@
 namespace icedem {
 
 // per type pair: E, k_t/k_n and its square root, Coulomb mu, plastic limit sigma_p (0: none),
-// damping ratio, and the rolling-resistance coefficient
+// damping ratio, the rolling-resistance coefficient, and the intact core: the overlap, as a
+// fraction of the smaller diameter, beyond which the blocks' uncrushed cores carry the load
+// elastically (0: none)
 struct BlockCoeff {
   double E = 0.0, ktr = 0.0, sqrt_ktr = 0.0, mu = 0.0, sigma_p = 0.0, zeta = 0.0, mu_roll = 0.0;
+  double core = 0.0;
 };
 
 // one touching pair: unit normal n (b to a), |d|^2 and 1/|d|, radii, overlap, the depth of a 2D
@@ -36,7 +39,14 @@ struct BlockForces {
   double fn = 0.0;               // normal force, > 0 repulsive
   double energy = 0.0;           // elastic energy: normal 0.5 f_e^2/k_n plus tangential spring
   bool on_cap = false, sliding = false;
+  bool on_core = false;          // the intact core carries the normal load
 };
+
+// delta_c = core d_min, d_min = 2 min(r_a, r_b): the overlap where the intact core takes over
+inline double block_core_overlap(const BlockCoeff &c, const BlockPair &p)
+{
+  return c.core * 2.0 * std::min(p.ra, p.rb);
+}
 
 // f_cap = sigma_p A: the plastic limit's force, A the lens disc (3D) or chord x depth (2D)
 inline double block_force_cap(const BlockCoeff &c, const BlockPair &p)
@@ -49,10 +59,14 @@ inline double block_force_cap(const BlockCoeff &c, const BlockPair &p)
 
 // The block contact: linear spring-dashpot normal force k_n = E R* capped by sigma_p A with a
 // plastic offset (Hopkins), Coulomb friction on a Cundall-Strack spring (k_t from Mindlin), and
-// constant rolling torque (Zhou et al. 1999). With advance, the history moves on by one step dt
-// (the spring turns with the contact and grows by dt v_t, the offset follows the cap); without,
-// it is only read (the setup of a run, single()). Features off at compile time cost nothing.
-template <bool FRICTION, bool PLASTIC, bool ROLLING>
+// constant rolling torque (Zhou et al. 1999). With CORE, crushing stops at the intact core: beyond
+// the overlap delta_c = core d_min the normal force is at least the elastic k_n (delta - delta_c)
+// (plus the dashpot), so blocks cannot slide through each other at the cap's constant force
+// (the crushed volume is bounded, as in crushing models with a finite crushable zone). With
+// advance, the history moves on by one step dt (the spring turns with the contact and grows by
+// dt v_t, the offset follows the cap); without, it is only read (the setup of a run, single()).
+// Features off at compile time cost nothing.
+template <bool FRICTION, bool PLASTIC, bool ROLLING, bool CORE = false>
 inline BlockForces block_contact(const BlockCoeff &c, const BlockPair &p, BlockHistory &h, double dt,
                                  bool advance)
 {
@@ -68,6 +82,14 @@ inline BlockForces block_contact(const BlockCoeff &c, const BlockPair &p, BlockH
     const double fe = plastic_normal(kn, p.delta, fcap, delta_p, out.on_cap);
     out.fn = capped_normal(fe, fdamp, fcap);
     energy_n = 0.5 * fe * fe / kn;
+    if (CORE) {
+      const double excess = p.delta - block_core_overlap(c, p);
+      if (excess > 0.0 && kn * excess > fe) {
+        out.fn = std::max(out.fn, kn * excess + fdamp);
+        energy_n = 0.5 * kn * excess * excess;
+        out.on_core = true;
+      }
+    }
     if (advance) h.delta_p = delta_p;
   } else {
     out.fn = kn * p.delta + fdamp;

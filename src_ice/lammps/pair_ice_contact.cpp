@@ -52,7 +52,7 @@ void PairIceContact::allocate()
 void PairIceContact::set_law(int i, int j)
 {
   const Coeff &c = coeffs[i][j];
-  laws[i][j] = icedem::BlockCoeff{c.E, c.ktr, c.sqrt_ktr, c.mu, c.sigma_p, c.zeta, mu_roll};
+  laws[i][j] = icedem::BlockCoeff{c.E, c.ktr, c.sqrt_ktr, c.mu, c.sigma_p, c.zeta, mu_roll, core};
 }
 
 void PairIceContact::settings(int narg, char **arg)
@@ -80,10 +80,17 @@ void PairIceContact::settings(int narg, char **arg)
         error->all(FLERR, "Pair style ice/contact: keyword thickness (the depth of a 2d contact) applies to "
                    "2d runs only; this run is 3d, where the contact area follows from the overlap");
       iarg += 2;
+    } else if (key == "core") {
+      if (iarg + 1 >= narg) error->all(FLERR, "Pair style ice/contact: keyword 'core' needs a value");
+      core = IceInput::number(lmp, "Pair style ice/contact", "keyword core", arg[iarg + 1]);
+      if (!(core > 0.0 && core < 0.5))
+        error->all(FLERR, "Pair style ice/contact: core (the crushable overlap, as a fraction of the "
+                   "smaller diameter) must be in (0, 0.5), got {}", core);
+      iarg += 2;
     } else {
       error->all(FLERR,
                  "Pair style ice/contact: unknown keyword '{}' (expected maxpartner, rolling, "
-                 "thickness or dtcheck)",
+                 "thickness, core or dtcheck)",
                  key);
     }
   }
@@ -109,11 +116,14 @@ void PairIceContact::init_style()
   history->init(maxpartner, instance_suffix());
 
   // the code path is chosen here, once: disabled features cost nothing per pair
-  evalfn = ice_dispatch<4>(friction * 8 + plastic * 4 + rolling * 2 + bonds_active, [](auto I) {
-    constexpr int b = decltype(I)::value;
-    return &PairIceContact::eval<ice_bit<3>(b), ice_bit<2>(b), ice_bit<1>(b), ice_bit<0>(b)>;
-  });
-  law_features = friction * 4 + plastic * 2 + rolling;
+  const int with_core = plastic && core > 0.0 ? 1 : 0;    // the core bounds the crushing only
+  evalfn = ice_dispatch<5>(friction * 16 + plastic * 8 + rolling * 4 + with_core * 2 + bonds_active,
+                           [](auto I) {
+                             constexpr int b = decltype(I)::value;
+                             return &PairIceContact::eval<ice_bit<4>(b), ice_bit<3>(b), ice_bit<2>(b),
+                                                          ice_bit<1>(b), ice_bit<0>(b)>;
+                           });
+  law_features = friction * 8 + plastic * 4 + rolling * 2 + with_core;
 }
 
 double PairIceContact::stiffness_bound(int i, int j)
@@ -130,7 +140,7 @@ void PairIceContact::compute(int eflag, int vflag)
   (this->*evalfn)();
 }
 
-template <int FRICTION, int PLASTIC, int ROLLING, int BONDS> void PairIceContact::eval()
+template <int FRICTION, int PLASTIC, int ROLLING, int CORE, int BONDS> void PairIceContact::eval()
 {
   constexpr bool HISTORY = FRICTION || PLASTIC;
   double **v = vel, **omega = omg;
@@ -166,7 +176,7 @@ template <int FRICTION, int PLASTIC, int ROLLING, int BONDS> void PairIceContact
       h.delta_p = t.hi[H_DELTA_P];
     }
     const icedem::BlockForces out =
-        icedem::block_contact<FRICTION, PLASTIC, ROLLING>(law, p, h, dt, update_history);
+        icedem::block_contact<FRICTION, PLASTIC, ROLLING, CORE>(law, p, h, dt, update_history);
     if (HISTORY && update_history)
       for (double *hs : {t.hi, t.hj}) {
         if (!hs) continue;
@@ -190,17 +200,10 @@ namespace {
 icedem::BlockForces block_law(int features, const icedem::BlockCoeff &c, const icedem::BlockPair &p,
                               icedem::BlockHistory &h)
 {
-  using icedem::block_contact;
-  switch (features) {
-    case 0: return block_contact<false, false, false>(c, p, h, 0.0, false);
-    case 1: return block_contact<false, false, true>(c, p, h, 0.0, false);
-    case 2: return block_contact<false, true, false>(c, p, h, 0.0, false);
-    case 3: return block_contact<false, true, true>(c, p, h, 0.0, false);
-    case 4: return block_contact<true, false, false>(c, p, h, 0.0, false);
-    case 5: return block_contact<true, false, true>(c, p, h, 0.0, false);
-    case 6: return block_contact<true, true, false>(c, p, h, 0.0, false);
-    default: return block_contact<true, true, true>(c, p, h, 0.0, false);
-  }
+  return ice_dispatch<4>(features, [](auto I) {
+    constexpr int b = decltype(I)::value;
+    return &icedem::block_contact<ice_bit<3>(b), ice_bit<2>(b), ice_bit<1>(b), ice_bit<0>(b)>;
+  })(c, p, h, 0.0, false);
 }
 }    // namespace
 
@@ -253,6 +256,7 @@ void PairIceContact::write_restart_settings(FILE *fp)
   fwrite(&dtcheck, sizeof(int), 1, fp);
   fwrite(&mu_roll, sizeof(double), 1, fp);
   fwrite(&thickness2d, sizeof(double), 1, fp);
+  fwrite(&core, sizeof(double), 1, fp);
 }
 
 void PairIceContact::read_restart_settings(FILE *fp)
@@ -262,11 +266,13 @@ void PairIceContact::read_restart_settings(FILE *fp)
     utils::sfread(FLERR, &dtcheck, sizeof(int), 1, fp, nullptr, error);
     utils::sfread(FLERR, &mu_roll, sizeof(double), 1, fp, nullptr, error);
     utils::sfread(FLERR, &thickness2d, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &core, sizeof(double), 1, fp, nullptr, error);
   }
   MPI_Bcast(&maxpartner, 1, MPI_INT, 0, world);
   MPI_Bcast(&dtcheck, 1, MPI_INT, 0, world);
   MPI_Bcast(&mu_roll, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&thickness2d, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&core, 1, MPI_DOUBLE, 0, world);
 }
 
 // With the plastic cap (sigma_p > 0) the normal force stays at sigma_p times the contact area
@@ -277,7 +283,11 @@ void PairIceContact::fill_overlap_bound()
 {
   reset_overlap_bound(GEOMETRIC_OVERLAP_BOUND);
   const int n = atom->ntypes + 1;
+  // with the core: twice the crushable overlap core d_min = 2 core r_min, i.e. the core itself
+  // compressed by as much again (a load of E R* core d_min), at most the geometric bound
+  const double with_core = std::min(GEOMETRIC_OVERLAP_BOUND, 2.0 * 2.0 * core);
   for (int i = 1; i < n; i++)
     for (int j = 1; j < n; j++)
-      if (strength[std::min(i, j)][std::max(i, j)] > 0.0) overlap_bound[i][j] = 0.0;    // i <= j kept
+      if (strength[std::min(i, j)][std::max(i, j)] > 0.0)    // coefficients are kept for i <= j
+        overlap_bound[i][j] = core > 0.0 ? with_core : 0.0;
 }

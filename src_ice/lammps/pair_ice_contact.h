@@ -2,7 +2,7 @@
    IceDEM: pair_style ice/contact, contact between ice blocks.
 
    pair_style ice/contact [keyword value ...]
-     keywords: maxpartner N, rolling mu_r, dtcheck yes|no, thickness t (2D)
+     keywords: maxpartner N, rolling mu_r, dtcheck yes|no, thickness t (2D), core f
    pair_coeff I J E nu mu sigma_p zeta
 
    Linear spring-dashpot normal force (k_n = E R*), plastic pressure limit
@@ -38,11 +38,12 @@ class PairIceContact : public PairIceBase {
  protected:
   double mu_roll = 0.0;
   double thickness2d = 0.0;  // 2D contact-area thickness; 0 = 2 min(r_i, r_j)
+  double core = 0.0;         // crushable overlap as a fraction of the smaller diameter; 0 = none
   icedem::BlockCoeff **laws = nullptr;    // per type pair, the core law's coefficients
 
   typedef void (PairIceContact::*EvalFn)();
   EvalFn evalfn = nullptr;
-  template <int FRICTION, int PLASTIC, int ROLLING, int BONDS> void eval();
+  template <int FRICTION, int PLASTIC, int ROLLING, int CORE, int BONDS> void eval();
 
   void allocate() override;
   void set_law(int, int) override;

@@ -125,3 +125,26 @@ TEST(BlockContact, RollingTorqueOpposesTheRelativeSpin)
   EXPECT_NEAR(out.torque_a.z, -0.05 * 0.25 * out.fn, 1e-12);
   EXPECT_NEAR(out.torque_b.z, 0.05 * 0.25 * out.fn, 1e-12);
 }
+
+TEST(BlockContact, IntactCoreCarriesTheLoadBeyondTheCrushableOverlap)
+{
+  // cap sigma_p pi a^2 stays small; beyond delta_c = core d_min the force is k_n (delta - delta_c)
+  BlockCoeff c = coeff(0.0, 2e5, 0.0);
+  c.core = 0.1;
+  const double r = 0.5, kn = 1e7 * 0.25, delta_c = 0.1 * 1.0;
+  BlockHistory h;
+  // at 5 % overlap the cap rules (the core is not reached)
+  const auto crush = block_contact<false, true, false, true>(c, pair(r, 0.95), h, 1e-4, true);
+  EXPECT_TRUE(crush.on_cap);
+  EXPECT_FALSE(crush.on_core);
+  // at 20 % the core: f = k_n (0.2 - 0.1)
+  const auto core = block_contact<false, true, false, true>(c, pair(r, 0.80), h, 1e-4, true);
+  EXPECT_TRUE(core.on_core);
+  EXPECT_NEAR(core.fn, kn * (0.2 - delta_c), 1e-6);
+  EXPECT_NEAR(core.energy, 0.5 * kn * 0.01, 1e-9);
+  // without the core the same overlap carries only the cap
+  BlockHistory h2;
+  const auto capped = block_contact<false, true, false, false>(c, pair(r, 0.80), h2, 1e-4, true);
+  EXPECT_NEAR(capped.fn, 2e5 * kPi * (r * r - 0.16), 1e-6);    // the lens cap alone
+  EXPECT_LT(capped.fn, 0.25 * core.fn);
+}

@@ -323,3 +323,43 @@ def test_ended_contact_is_dropped_between_list_builds(lmp):
     assert lmp.extract_compute("p", 0, 1)[0] == 0
     store = lmp.numpy.extract_fix("ICE_CONTACT_HISTORY", 1, 2)
     assert np.all(store[:2, :16] == 0.0)     # no partner tags left (maxpartner 16)
+
+
+@pytest.mark.parametrize("core", [0.05, 0.1])
+def test_intact_core_stops_blocks_passing_through_each_other(lmp, core):
+    """Two blocks pushed 0.2 m into each other (a prescribed motion), far beyond the plastic
+    cap's force: with 'core f' the normal force is the intact core's k_n (delta - f d), ten times
+    the cap here, so the blocks cannot slide through each other at the cap's force."""
+    sigma_p = 1e5
+    two_spheres(lmp, gap=0.0, x2=2 * R - 1e-6, coeff=f"{E} {NU} 0.0 {sigma_p} 0.0",
+                pair_args=f"core {core}", dt=1e-5,
+                extra="fix 1 b move linear -2.0 0 0\nfix 2 a setforce 0 0 0\n"
+                      "compute pl all pair/local p1 p3 cutoff radius\n")
+    lmp.command("run 10000")      # 2 m/s for 0.1 s
+    from lammps import LMP_STYLE_LOCAL, LMP_TYPE_ARRAY
+    fn, delta = np.atleast_2d(lmp.numpy.extract_compute("pl", LMP_STYLE_LOCAL, LMP_TYPE_ARRAY))[0]
+    delta_c = core * 2 * R
+    cap = sigma_p * math.pi * (R * R - (R - delta / 2) ** 2)
+    assert delta == pytest.approx(0.2, rel=1e-3)
+    assert fn == pytest.approx(KN * (delta - delta_c), rel=1e-6)
+    assert fn > 5 * cap
+
+
+@pytest.mark.parametrize("push,stops", [(0.08, False), (0.2, True)])
+def test_guard_enforces_the_cores_overlap_bound(lmp, push, stops):
+    """With 'core 0.05' the style promises overlaps below twice the crushable overlap, 0.2 of the
+    smaller radius (0.1 m here): the guard lets a 0.08 m overlap run and stops a 0.2 m one."""
+    two_spheres(lmp, gap=0.0, x2=2 * R - 1e-6, coeff=f"{E} {NU} 0.0 1e5 0.0", pair_args="core 0.05",
+                dt=1e-5, extra=f"fix 1 b move linear {-push / 0.1} 0 0\nfix 2 a setforce 0 0 0\n"
+                               "fix guard all ice/guard overlap/every 1\n")
+    if stops:
+        from conftest import lammps_error
+        assert "overlap" in lammps_error(lmp, "run 10000\n")
+    else:
+        lmp.command("run 10000")
+
+
+def test_intact_core_keyword_is_checked(lmp):
+    from conftest import lammps_error
+    two_spheres(lmp)
+    assert "core (the crushable overlap" in lammps_error(lmp, "pair_style ice/contact core 0.7\n")
