@@ -162,7 +162,7 @@ template <int FRICTION, int PLASTIC, int ROLLING, int CORE, int BONDS> void Pair
     p.ra = radius[a];
     p.rb = radius[b];
     p.delta = p.ra + p.rb - r;
-    p.depth_2d = dim2 ? (t2d > 0.0 ? t2d : 2.0 * std::min(p.ra, p.rb)) : 0.0;
+    p.depth_2d = dim2 ? t2d : 0.0;
     p.dv = Vec3{v[a][0] - v[b][0], v[a][1] - v[b][1], v[a][2] - v[b][2]};
     if (FRICTION || ROLLING) {
       p.wa = icedem::from_array(omega[a]);
@@ -226,7 +226,7 @@ double PairIceContact::single(int i, int j, int itype, int jtype, double rsq, do
   p.ra = atom->radius[a];
   p.rb = atom->radius[b];
   p.delta = p.ra + p.rb - r;
-  p.depth_2d = domain->dimension == 2 ? (thickness2d > 0.0 ? thickness2d : 2.0 * std::min(p.ra, p.rb)) : 0.0;
+  p.depth_2d = domain->dimension == 2 ? thickness2d : 0.0;
   p.dv = Vec3{v[a][0] - v[b][0], v[a][1] - v[b][1], v[a][2] - v[b][2]};
   p.wa = icedem::from_array(omega[a]);
   p.wb = icedem::from_array(omega[b]);

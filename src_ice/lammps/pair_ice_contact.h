@@ -37,7 +37,7 @@ class PairIceContact : public PairIceBase {
 
  protected:
   double mu_roll = 0.0;
-  double thickness2d = 0.0;  // 2D contact-area thickness; 0 = 2 min(r_i, r_j)
+  double thickness2d = 1.0;  // depth of a 2D contact (m): a vertical section is per metre of depth
   double core = 0.0;         // crushable overlap as a fraction of the smaller diameter; 0 = none
   icedem::BlockCoeff **laws = nullptr;    // per type pair, the core law's coefficients
 

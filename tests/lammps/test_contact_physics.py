@@ -287,11 +287,12 @@ def test_rolling_resistance_decelerates_spin_at_constant_torque(lmp):
 
 @pytest.mark.parametrize("thickness", [None, 0.3])
 def test_plastic_limit_in_2d_uses_chord_times_thickness(lmp, thickness):
-    """2D discs: A = 2 a t with t = 'thickness' (default the smaller diameter); the force of a
-    deep static overlap is the cap sigma_p A, and it rises with sqrt(delta), not linearly."""
+    """2D discs: A = 2 a t with t = 'thickness' (default 1 m, the unit depth of a vertical
+    section: forces are per metre of depth); the force of a deep static overlap is the cap
+    sigma_p A, and it rises with sqrt(delta), not linearly."""
     sigma_p = 1e5
     args = f"thickness {thickness}" if thickness else ""
-    t = thickness or 2 * R
+    t = thickness or 1.0
     lmp.commands_string(header(dimension=2, boundary="f f p", box="-5 5 -5 5 -0.5 0.5") + f"""
 create_atoms 1 single 0 0 0
 create_atoms 1 single {2 * R - 0.01} 0 0
