@@ -76,20 +76,20 @@ def defaults(deck) -> dict:
     return out
 
 
-def _command(nprocs, wrapper, env):
+def _command(nprocs, wrapper, base_env):
     if wrapper:
         # the engine itself, not the lmp-ice shell wrapper, so that a tool such as valgrind sees
         # only lmp; the library and plugin paths are those lmp-ice sets
         import lammps as lammps_module
         lmp = Path(lammps_module.__file__).resolve().parent / "lmp"
-        run_env = dict(env)
+        run_env = dict(base_env)
         run_env["LD_LIBRARY_PATH"] = f"{Path(sys.prefix) / 'lib'}:{run_env.get('LD_LIBRARY_PATH', '')}"
         run_env["LAMMPS_PLUGIN_PATH"] = str(env.build_dir())
         run_env.setdefault("OMP_NUM_THREADS", "1")
         if nprocs != 1:
             raise ValueError("deck.run: a wrapper runs serial only")
         return list(wrapper) + [str(lmp)], run_env
-    return [str(LMP_ICE), "-np", str(nprocs)], dict(env)
+    return [str(LMP_ICE), "-np", str(nprocs)], dict(base_env)
 
 
 def run(deck, workdir, variables: dict | None = None, nprocs: int = 1, *, text: str | None = None,

@@ -74,7 +74,8 @@ class BondIceBeam : public Bond, public IceBreakSource {
   double *E = nullptr, *nu = nullptr, *sigma_t = nullptr, *tau_s = nullptr, *zeta = nullptr;
   // section of a bond type (an int per type, as restart files store it)
   enum SectionKind { SECTION_MIN_RADIUS = 0, SECTION_CIRCLE = 1, SECTION_RECT = 2 };
-  int *section_kind = nullptr;    // SECTION_MIN_RADIUS: circle of radius min(r_i, r_j)
+  int *section_kind = nullptr;    // SECTION_MIN_RADIUS: in 3D a circle of radius min(r_i, r_j), in
+                                  // 2D a rectangle 1 m deep and 2 min(r_i, r_j) high
   // moment of inertia the bond assumes for damping and the critical step (keyword inertia)
   enum InertiaKind { INERTIA_DEFAULT = -1, INERTIA_SPHERE = 0, INERTIA_DISC = 1 };
   double *sec_a = nullptr, *sec_b = nullptr;

@@ -164,15 +164,15 @@ void BondIceBeam::fill_constants(int type, int a, int b, double *s) const
   const double *rmass = atom->rmass;
   const double L0 = s[R0];
   icedem::Section sec;
+  const double rmin = radius[a] < radius[b] ? radius[a] : radius[b];
+  if (section_kind[type] == SECTION_MIN_RADIUS && rmin <= 0.0)
+    error->one(FLERR, "Bond style ice/beam: bond {}-{} joins a particle of zero radius; give 'section'",
+               atom->tag[a], atom->tag[b]);
   if (section_kind[type] == SECTION_RECT) sec = icedem::rect_section(sec_a[type], sec_b[type], nu[type]);
-  else {
-    const double R = (section_kind[type] == SECTION_CIRCLE) ? sec_a[type]
-                                                : (radius[a] < radius[b] ? radius[a] : radius[b]);
-    if (R <= 0.0)
-      error->one(FLERR, "Bond style ice/beam: bond {}-{} joins a particle of zero radius; give 'section'",
-                 atom->tag[a], atom->tag[b]);
-    sec = icedem::circle_section(R, nu[type]);
-  }
+  else if (section_kind[type] == SECTION_CIRCLE) sec = icedem::circle_section(sec_a[type], nu[type]);
+  else if (dim3) sec = icedem::circle_section(rmin, nu[type]);
+  // 2D: a vertical section of unit depth, so the default is 1 m deep and 2 min(r_i, r_j) high
+  else sec = icedem::rect_section(1.0, 2.0 * rmin, nu[type]);
   const icedem::BeamStiffness k = icedem::beam_stiffness(E[type], nu[type], sec, L0, timoshenko_flag);
   const double I1 = inertia_factor * rmass[a] * radius[a] * radius[a];
   const double I2 = inertia_factor * rmass[b] * radius[b] * radius[b];

@@ -14,6 +14,14 @@ I_CHAIN = math.pi * R_CHAIN**4 / 4.0
 MASS_CHAIN = RHO_CHAIN * 4.0 / 3.0 * math.pi * R_CHAIN**3
 
 
+def default_section(dim, r=R_CHAIN):
+    """Area and second moment of ice/beam's default section: in 3D a circle of radius r, in 2D
+    (a vertical section of unit depth) a rectangle 1 m deep and 2r high."""
+    if dim == 3:
+        return math.pi * r**2, math.pi * r**4 / 4.0
+    return 1.0 * 2 * r, 1.0 * (2 * r) ** 3 / 12.0
+
+
 def chain_deck(n=20, dim=3, style_args="break no", coeff="1e12 1e12 0.0", newton_bond="off",
                comm_vel=True, spacing=1.0, along="x"):
     """Input text that builds an n-sphere chain along x and bonds it with ice/beam.

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from beam_util import (A_CHAIN, E_CHAIN, I_CHAIN, MASS_CHAIN, NU_CHAIN, R_CHAIN, atoms_by_id, chain_deck,
-                       read_record, record, zero_crossings)
+                       default_section, read_record, record, zero_crossings)
 
 G_CHAIN = E_CHAIN / (2 * (1 + NU_CHAIN))
 
@@ -45,6 +45,8 @@ def test_cantilever_tip_deflection(make_lmp, dim, timoshenko, R):
     I = math.pi * R**4 / 4
     A = math.pi * R**2
     kappa = 6 * (1 + NU_CHAIN) / (7 + 6 * NU_CHAIN)
+    if R == R_CHAIN:    # no section given: the default (in 2D, 1 m deep and 2r high)
+        A, I = default_section(dim)
     bend = L**3 / (3 * E_CHAIN * I)
     shear = L / (kappa * G_CHAIN * A) if timoshenko else 0.0
     P = 0.005 * L / bend
@@ -83,7 +85,7 @@ def test_first_bending_mode_frequency(make_lmp, dim, tmp_path):
     """
     n, L = 20, 19.0
     mu = MASS_CHAIN / 1.0
-    omega1 = 1.8751**2 * math.sqrt(E_CHAIN * I_CHAIN / (mu * L**4))
+    omega1 = 1.8751**2 * math.sqrt(E_CHAIN * default_section(dim)[1] / (mu * L**4))
     lmp = make_lmp()
     lmp.commands_string(chain_deck(n, dim))
     load = "0 0 -1000" if dim == 3 else "0 -1000 0"
@@ -118,7 +120,7 @@ def test_chain_pulled_apart_breaks_at_tensile_strength(make_lmp, dim):
     transient); the ramp adds 2e-5 sigma_t A per step, the resolution of the check.
     """
     sigma_t = 1.0e6
-    F_break = sigma_t * A_CHAIN
+    F_break = sigma_t * default_section(dim)[0]
     lmp = make_lmp()
     lmp.commands_string(chain_deck(5, dim, style_args="break yes", coeff=f"{sigma_t} 1e12 1.0"))
     dt = 0.5 * critical_dt(lmp)
