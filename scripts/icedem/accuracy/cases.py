@@ -188,6 +188,16 @@ print "stretch $(x[2]-{L_BOND}:%.17g)"
 
 H_COLUMN, RHO_W, G = 1.0, 1000.0, 9.81
 
+# one particle in water: periodic sides, a fixed bottom and top far from it
+ONE_PARTICLE = """
+units si
+atom_style sphere
+atom_modify map array
+boundary p p f
+region box block -2 2 -2 2 -5 5
+create_box 1 box
+"""
+
 
 def heave_omega():
     """A column of height H floats with the linear restoring force rho_w g A d: omega^2 =
@@ -200,13 +210,7 @@ def _heave_run(factor, workdir, critical):
     draft = H_COLUMN * RHO / RHO_W
     z_eq = H_COLUMN / 2 - draft              # centre height at rest, water level 0
     steps = int(3.3 * 2 * math.pi / heave_omega() / dt) + 2
-    text = f"""
-units si
-atom_style sphere
-atom_modify map array
-boundary p p f
-region box block -2 2 -2 2 -5 5
-create_box 1 box
+    text = ONE_PARTICLE + f"""
 create_atoms 1 single 0 0 {z_eq + 0.05!r} units box
 set atom 1 diameter 1.0 mass {RHO * 1.0 * H_COLUMN!r}
 fix grav all gravity {G} vector 0 0 -1
@@ -234,13 +238,7 @@ def coast_tau():
 def _coast_run(factor, workdir, tau):
     dt = factor * tau
     steps = int(round(10 * tau / dt))
-    text = f"""
-units si
-atom_style sphere
-atom_modify map array
-boundary p p f
-region box block -2 2 -2 2 -5 5
-create_box 1 box
+    text = ONE_PARTICLE + f"""
 create_atoms 1 single 0 0 0 units box
 set atom 1 diameter {2 * R_SPHERE} density {RHO}
 velocity all set 1.0 0 0
