@@ -14,7 +14,7 @@ VENV_STAMP := $(VENV)/.icedem-requirements
 PLUGIN := $(BUILD)/icedemplugin.so
 ICE_PY := $(CURDIR)/scripts/python-ice
 
-.PHONY: all venv system-deps build test test-core test-py demo bench accuracy clean
+.PHONY: all venv system-deps build test test-core test-py demo bench accuracy docs-rst clean
 
 all: build
 
@@ -72,6 +72,10 @@ bench: build
 ACCURACY_ARGS ?=
 accuracy: build
 	$(ICE_PY) -m icedem.accuracy $(ACCURACY_ARGS)
+
+# the style pages as RST for a LAMMPS documentation build (one source: docs/*.md) -> build/docs-rst
+docs-rst: venv
+	$(ICE_PY) -m icedem.docs_rst
 
 clean:
 	rm -rf $(BUILD)

@@ -9,7 +9,7 @@ import pytest
 
 DRIVERS = ["sweep", "floe_scale", "ridge", "drop_drift", "bench", "lattice", "ensemble", "two_floe",
            "analysis.readers", "analysis.fit", "analysis.snapshots", "analysis.field",
-           "analysis.record"]
+           "analysis.record", "accuracy", "docs_rst"]
 
 # a unit in parentheses: SI units, "-" for dimensionless, or what a count counts
 UNIT = re.compile(r"\((?:[^()]*?[ ,;])?(m|s|m/s|Pa|N|N/m|N m\^-5/2|J|kg/m\^3|-|steps?|ranks?|"

@@ -42,3 +42,23 @@ def test_no_outside_paths_or_issue_numbers(page):
     text = (env.ROOT / page).read_text()
     assert not re.search(r"/work/|shared/references|\.\./shared|DESIGN\.md", text)    # build machine
     assert not re.search(r"\bissue\s*#?\d+", text, flags=re.I)
+
+
+@pytest.mark.parametrize("page", sorted(p.name for p in DOCS.glob("*_ice_*.md")))
+def test_page_converts_to_rst_that_parses_cleanly(page):
+    """make docs-rst: each page as RST for a LAMMPS doc build parses without a warning (docutils,
+    with Sphinx's code-block directive taken as docutils' code directive)."""
+    import io
+
+    from docutils.core import publish_doctree
+    from docutils.parsers.rst import directives
+    from docutils.parsers.rst.directives.body import CodeBlock
+
+    from icedem import docs_rst
+    directives.register_directive("code-block", CodeBlock)
+    rst = docs_rst.convert((DOCS / page).read_text())
+    assert rst.splitlines()[0].endswith(" command") and set(rst.splitlines()[1]) == {"="}
+    messages = io.StringIO()
+    publish_doctree(rst, settings_overrides={"report_level": 2, "warning_stream": messages,
+                                             "syntax_highlight": "none", "halt_level": 5})
+    assert messages.getvalue() == ""
