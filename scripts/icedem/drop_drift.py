@@ -24,7 +24,7 @@ from icedem import deck, env
 from icedem.analysis import readers
 from icedem.plotting import pyplot, save_figure
 
-DEFAULTS = {k: deck.defaults("drop_drift")[k] for k in ("dt", "current", "rho_i", "rho_w")}
+DEFAULTS = {k: v for k, v in deck.defaults("drop_drift").items() if k in ("dt", "current", "rho_i", "rho_w")}
 
 
 def cap_volume(r, h):

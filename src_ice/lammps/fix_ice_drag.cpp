@@ -39,19 +39,18 @@ FixIceDrag::FixIceDrag(LAMMPS *lmp, int narg, char **arg) :
 
   const char *const comp[3] = {"x", "y", "z"};
   int iarg = 6;
-  auto need = [&](const char *, int n, const char *what) { need_values(narg, arg, iarg, n, what); };
   while (iarg < narg) {
     const std::string key = arg[iarg];
     const int next = parse_water_keyword(narg, arg, iarg);
     if (next != iarg) {
       iarg = next;
     } else if (key == "current") {
-      need("current", 3, "ux uy uz");
+      need_values(narg, arg, iarg, 3, "ux uy uz");
       for (int k = 0; k < 3; k++)
         current[k].parse(lmp, STYLE, fmt::format("current u{}", comp[k]), arg[iarg + 1 + k]);
       iarg += 4;
     } else if (key == "air") {
-      need("air", 5, "rho_a Cd_a wx wy wz");
+      need_values(narg, arg, iarg, 5, "rho_a Cd_a wx wy wz");
       air = true;
       rho_air.parse(lmp, STYLE, "air density rho_a", arg[iarg + 1], IceParam::NONNEGATIVE);
       cd_air.parse(lmp, STYLE, "air drag coefficient Cd_a", arg[iarg + 2], IceParam::NONNEGATIVE);
@@ -59,12 +58,12 @@ FixIceDrag::FixIceDrag(LAMMPS *lmp, int narg, char **arg) :
         wind[k].parse(lmp, STYLE, fmt::format("wind w{}", comp[k]), arg[iarg + 3 + k]);
       iarg += 6;
     } else if (key == "skin") {
-      need("skin", 1, "Ch");
+      need_values(narg, arg, iarg, 1, "Ch");
       skin = true;
       skin_ch.parse(lmp, STYLE, "skin drag coefficient Ch", arg[iarg + 1], IceParam::NONNEGATIVE);
       iarg += 2;
     } else if (key == "rotational") {
-      need("rotational", 1, "Cr");
+      need_values(narg, arg, iarg, 1, "Cr");
       rotational = true;
       rot_cr.parse(lmp, STYLE, "rotational drag coefficient Cr", arg[iarg + 1], IceParam::NONNEGATIVE);
       iarg += 2;

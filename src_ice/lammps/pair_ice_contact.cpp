@@ -148,8 +148,7 @@ template <int FRICTION, int PLASTIC, int ROLLING, int CORE, int BONDS> void Pair
   const int *type = atom->type;
   const bool update_history = !update->setupflag;
   const double dt = update->dt;
-  const bool dim2 = domain->dimension == 2;
-  const double t2d = thickness2d;
+  const double depth_2d = domain->dimension == 2 ? thickness2d : 0.0;
 
   const Counts n = contact_loop<HISTORY, BONDS, FRICTION || ROLLING, true>([&](const Touch &t) {
     const int a = t.a, b = t.b;
@@ -162,7 +161,7 @@ template <int FRICTION, int PLASTIC, int ROLLING, int CORE, int BONDS> void Pair
     p.ra = radius[a];
     p.rb = radius[b];
     p.delta = p.ra + p.rb - r;
-    p.depth_2d = dim2 ? t2d : 0.0;
+    p.depth_2d = depth_2d;
     p.dv = Vec3{v[a][0] - v[b][0], v[a][1] - v[b][1], v[a][2] - v[b][2]};
     if (FRICTION || ROLLING) {
       p.wa = icedem::from_array(omega[a]);

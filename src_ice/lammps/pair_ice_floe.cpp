@@ -297,13 +297,10 @@ namespace {
 icedem::FloeForces floe_law(int features, const icedem::FloeCoeff &c, const icedem::FloePair &p,
                             icedem::FloeHistory &h)
 {
-  using icedem::floe_contact;
-  switch (features) {
-    case 0: return floe_contact<false, false, false>(c, p, h, 0.0, false);
-    case 1: return floe_contact<false, false, true>(c, p, h, 0.0, false);
-    case 2: return floe_contact<true, false, false>(c, p, h, 0.0, false);
-    default: return floe_contact<true, false, true>(c, p, h, 0.0, false);
-  }
+  return ice_dispatch<2>(features, [](auto I) {
+    constexpr int b = decltype(I)::value;
+    return &icedem::floe_contact<ice_bit<1>(b), false, ice_bit<0>(b)>;    // no ridging: read only
+  })(c, p, h, 0.0, false);
 }
 }    // namespace
 

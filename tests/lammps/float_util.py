@@ -149,3 +149,27 @@ OTHER_UNITS = ["metal", "lj", "real", "cgs"]
 def units_box(units, dim=3):
     """A one-sphere scene (atom_style sphere) in the given units."""
     return box(dim).replace("units si", f"units {units}") + add_particle(dim, 1, (0.0, 0.0, 0.0), 0.5, 900.0)
+
+
+# ---- what both water fixes refuse at construction (their shared base) ----
+
+def assert_refuses_atoms_without_radius(lmp, command, style):
+    """The fix needs per-atom radius and mass: atom_style atomic is refused, naming both."""
+    from conftest import lammps_error
+    lmp.commands_string("""
+units si
+atom_style atomic
+region box block -1 1 -1 1 -1 1
+create_box 1 box
+""")
+    message = lammps_error(lmp, command)
+    for word in [style, "radius", "atom_style sphere", "atomic"]:
+        assert word in message
+
+
+def assert_refuses_units(lmp, units, command, style):
+    """Any units but si are refused, naming the units given."""
+    from conftest import lammps_error
+    lmp.commands_string(units_box(units))
+    message = lammps_error(lmp, command)
+    assert f"{style} requires 'units si'" in message and f"got 'units {units}'" in message

@@ -59,22 +59,12 @@ def test_bad_input_names_the_problem(lmp, scene, command, words):
 
 
 def test_atom_style_without_radius(lmp):
-    lmp.commands_string("""
-units si
-atom_style atomic
-region box block -1 1 -1 1 -1 1
-create_box 1 box
-""")
-    message = lammps_error(lmp, "fix f all ice/buoyancy 1000 0")
-    for word in [STYLE, "radius", "atom_style sphere", "atomic"]:
-        assert word in message
+    fu.assert_refuses_atoms_without_radius(lmp, "fix f all ice/buoyancy 1000 0", STYLE)
 
 
 @pytest.mark.parametrize("units", fu.OTHER_UNITS)
 def test_units_other_than_si_are_refused(lmp, units):
-    lmp.commands_string(fu.units_box(units))
-    message = lammps_error(lmp, "fix f all ice/buoyancy 1000 0")
-    assert f"{STYLE} requires 'units si'" in message and f"got 'units {units}'" in message
+    fu.assert_refuses_units(lmp, units, "fix f all ice/buoyancy 1000 0", STYLE)
 
 
 # ---- g: the keyword g, else fix gravity, else 9.81 with a warning ----

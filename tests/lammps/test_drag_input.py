@@ -78,22 +78,12 @@ def test_zero_variable_wz_in_2d_runs(lmp):
 
 
 def test_atom_style_without_radius(lmp):
-    lmp.commands_string("""
-units si
-atom_style atomic
-region box block -1 1 -1 1 -1 1
-create_box 1 box
-""")
-    message = lammps_error(lmp, "fix f all ice/drag 1000 1 0")
-    for word in [STYLE, "radius", "atom_style sphere", "atomic"]:
-        assert word in message
+    fu.assert_refuses_atoms_without_radius(lmp, "fix f all ice/drag 1000 1 0", STYLE)
 
 
 @pytest.mark.parametrize("units", fu.OTHER_UNITS)
 def test_units_other_than_si_are_refused(lmp, units):
-    lmp.commands_string(fu.units_box(units))
-    message = lammps_error(lmp, "fix f all ice/drag 1000 1 0")
-    assert f"{STYLE} requires 'units si'" in message and f"got 'units {units}'" in message
+    fu.assert_refuses_units(lmp, units, "fix f all ice/drag 1000 1 0", STYLE)
 
 
 # ---- ice/drag and ice/buoyancy on the same atoms describe one body ----

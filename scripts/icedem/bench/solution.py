@@ -44,7 +44,8 @@ def ridge(decks: Path, workdir: Path, steps, warm, nice, log):
             note += f" (found {', '.join(found)}, but not ridge_3d/in.ridge_3d)"
         return {"status": "missing", "note": note}
     text = deck.read_text()
-    v, dt = icedem_deck.defaults(deck).get("v"), icedem_deck.defaults(deck).get("dt")
+    defaults = icedem_deck.defaults(deck)
+    v, dt = defaults.get("v"), defaults.get("dt")
     split = re.compile(r"^run\s+\$\{nsteps\}\s*$", flags=re.M)
     if v is None or dt is None or len(split.findall(text)) != 1:
         return {"status": "unreadable",
