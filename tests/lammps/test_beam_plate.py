@@ -8,7 +8,7 @@ import pytest
 from scipy.special import kei
 
 from beam_util import atoms_by_id
-from icedem import lattice
+from icedem import lattice, plate
 
 RHO_W, G = lattice.RHO_WATER, lattice.G
 
@@ -56,34 +56,11 @@ def test_builder_rejects_unknown_kind():
 
 # ---- the floating plate ------------------------------------------------------------------
 
-def relaxed_plate(lmp, data, s, a, ic, F, m, omega0, periods, foundation):
+def relaxed_plate(lmp, data, s, ic, F, omega0, periods, foundation):
     """Load the sheet's data file, put the point load F on particle ic, and relax it to rest on
-    the given water foundation by dynamic relaxation (fix viscous at twice the foundation mode's
-    critical rate) for `periods`/omega0 of simulated time, at half the lattice's critical step."""
-    lmp.commands_string(f"""
-units si
-dimension 3
-boundary f f f
-atom_style bpm/sphere
-newton on off
-comm_modify vel yes
-read_data {data}
-pair_style zero {2 * a}
-pair_coeff * *
-special_bonds lj 1 1 1 coul 1 1 1
-bond_style ice/beam break no
-{s.bond_coeff(sigma_t=1e12, tau_s=1e12, zeta=0.0)}
-group load id {ic + 1}
-fix integrate all nve/bpm/sphere
-{foundation}
-fix point load addforce 0 0 {-F}
-fix relax all viscous {2 * m * omega0}
-compute dtc all ice/timestep
-run 0
-""")
-    dt = 0.5 * lmp.extract_compute("dtc", 0, 0)
-    lmp.command(f"timestep {dt}")
-    lmp.command(f"run {int(periods / omega0 / dt)}")
+    the given water foundation (icedem.plate: fix viscous at twice the foundation mode's
+    critical rate for `periods`/omega0 of simulated time, at half the lattice's critical step)."""
+    lmp.commands_string(plate.relaxation(data, s, ic, F, omega0, periods, foundation))
     return lmp
 
 
@@ -114,7 +91,7 @@ def test_floating_plate_point_load(make_lmp, tmp_path):
     centre = s.positions.mean(axis=0)
     ic = int(np.argmin(np.linalg.norm(s.positions - centre, axis=1)))
     F = 1.0e3
-    lmp = relaxed_plate(make_lmp(), tmp_path / "sheet.data", s, a, ic, F, m, omega0, 12.0,
+    lmp = relaxed_plate(make_lmp(), tmp_path / "sheet.data", s, ic, F, omega0, 12.0,
                         f"fix water all spring/self {k_found} z")
     x = atoms_by_id(lmp)
     w0 = lattice.point_load_deflection(F, s.D_target)
@@ -154,7 +131,7 @@ def test_floating_plate_on_ice_buoyancy(make_lmp, tmp_path):
     centre = s.positions.mean(axis=0)
     ic = int(np.argmin(np.linalg.norm(s.positions - centre, axis=1)))
     F = 500.0
-    lmp = relaxed_plate(make_lmp(), tmp_path / "sheet.data", s, a, ic, F, m, omega0, 14.0,
+    lmp = relaxed_plate(make_lmp(), tmp_path / "sheet.data", s, ic, F, omega0, 14.0,
                         f"fix weight all gravity {G} vector 0 0 -1\nfix float all ice/buoyancy {RHO_W} 0.0 g {G}")
     x = atoms_by_id(lmp)
     z_float = r - d                      # unloaded centre height at the floating draft

@@ -12,7 +12,7 @@ from pathlib import Path
 
 from icedem import env
 
-from . import cases, report, study
+from . import cases, report, static, study
 
 
 def main(argv=None) -> int:
@@ -35,7 +35,9 @@ def main(argv=None) -> int:
     work = args.work or env.ROOT / "build" / f"accuracy-{args.size}-runs"
     start = time.time()
     results = []
-    for case in cases.all_cases(args.size, work):
+    every = (cases.dynamic_cases(args.size, work) +
+             static.static_cases(args.size, cases.DT_FACTORS[args.size]))
+    for case in every:
         if args.only and case.name not in args.only:
             continue
         print(f"accuracy: {case.name} ({case.title})", flush=True)

@@ -22,7 +22,7 @@ from __future__ import annotations
 
 import math
 import re
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -46,9 +46,10 @@ class Case:
     quantity: str
     analytic: float = 0.0
     run: object = None          # run(setting, workdir) -> measured value
-    critical: float = 0.0       # the step the settings are fractions of (s)
+    critical: float = 0.0       # the step the settings are fractions of (s); 0: not a step
     absolute: bool = False      # error |value - analytic| (a number in [0, 1]) instead of relative
-    notes: list = field(default_factory=list)
+    asymptotic: float = 0.3     # orders are fitted over settings at most this
+    order_tolerance: float = 0.5    # the observed order agrees within this of the expected one
 
 
 def _value(log, key):
@@ -314,7 +315,7 @@ def restitution(zeta):
 DT_FACTORS = {"smoke": [0.9, 0.3, 0.1, 0.03, 0.01], "full": [0.9, 0.6, 0.3, 0.2, 0.1, 0.06, 0.03, 0.02]}
 
 
-def all_cases(size: str, workdir) -> list:
+def dynamic_cases(size: str, workdir) -> list:
     factors = DT_FACTORS[size]
     crit = beam_critical_step(workdir / "critical")
     omega, _ = bending_modes()

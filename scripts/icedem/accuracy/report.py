@@ -14,7 +14,8 @@ def write_csv(path: Path, result: dict) -> Path:
         w.writerow([result["variable"], "dt_s", "value", "analytic",
                     "absolute_error" if result["absolute"] else "relative_error", "wall_s"])
         for p in result["points"]:
-            w.writerow([f"{p['setting']:g}", f"{p['setting'] * result['critical_s']:.6g}",
+            dt = p["setting"] * result["critical_s"]
+            w.writerow([f"{p['setting']:g}", f"{dt:.6g}" if dt > 0 else "",
                         f"{p['value']:.15g}", f"{result['analytic']:.15g}", f"{p['error']:.6e}",
                         f"{p['wall_s']:.4f}"])
     return path
@@ -45,9 +46,20 @@ def figure(path: Path, result: dict) -> Path:
     return path
 
 
-DISAGREEMENT = ("the error has not reached its asymptotic range at the finest step run, so the "
-                "fitted slope (over steps at most 0.3 of the reference) mixes regimes; the table "
-                "shows where it starts to fall at the expected rate.")
+def _disagreement(r):
+    return ("the error has not reached its asymptotic range at the finest setting run, so the "
+            f"fitted slope (over settings at most {r['asymptotic']:g}) mixes regimes; the table "
+            "shows where it starts to fall at the expected rate.")
+
+
+def _reference(r):
+    if r["critical_s"] > 0:
+        return f"Reference step: {r['critical_s']:.6g} s."
+    return f"Static: the time step does not enter; varied: the resolution ({r['variable']})."
+
+
+def _setting(x):
+    return "None" if x is None else f"{x:.3g}"
 
 
 def _order(x):
@@ -69,23 +81,25 @@ def markdown(results: list, command: str, size: str) -> str:
         ch = r["cheapest"]
         out.append(f"| {r['case']} | {r['variable']} | {_order(r['expected_order'])} | "
                    f"{_order(r['observed_order'])} | {'yes' if r['agrees'] else 'no'} | "
-                   f"{r['max_error']:.2e} | {ch['0.1']} | {ch['0.05']} | {ch['0.01']} |")
-    out += ["", "The cheapest setting is the coarsest step factor whose error, and that of every "
-            "finer one, is within the target (None if none is). Restitution errors are absolute "
+                   f"{r['max_error']:.2e} | {_setting(ch['0.1'])} | {_setting(ch['0.05'])} | "
+                   f"{_setting(ch['0.01'])} |")
+    out += ["", "The cheapest setting is the coarsest step factor or resolution whose error, and "
+            "that of every finer one, is within the target (None if none is). Restitution errors are absolute "
             "(e is a number in [0, 1]), the others relative. These are steps of the cases' own "
             "reference (the critical step ice/timestep reports, 2/omega of the heave or of the "
             "undamped contact); the styles' own checks refuse steps beyond theirs, which for "
             "damped contacts lie well below 2/omega_n (docs/pair_ice_contact.md).", ""]
     for r in results:
         out += [f"## {r['case']}: {r['title']}", "",
-                f"Analytic {r['quantity']}: {r['analytic']:.10g}. Reference step: "
-                f"{r['critical_s']:.6g} s. Expected order: {_order(r['expected_order'])} "
+                f"Analytic {r['quantity']}: {r['analytic']:.10g}. {_reference(r)} "
+                f"Expected order: {_order(r['expected_order'])} "
                 f"({r['derivation']}). Observed: {_order(r['observed_order'])}. Error: "
                 f"{'absolute (e is a number in [0, 1])' if r['absolute'] else 'relative'}.", "",
-                *([f"The observed order differs from the expected one: {DISAGREEMENT}", ""]
+                *([f"The observed order differs from the expected one: {_disagreement(r)}", ""]
                   if not r["agrees"] else []),
                 f"![{r['case']}](accuracy/{r['case']}.png)", "",
-                f"| {r['variable']} | value | relative error | wall (s) |", "|---|---|---|---|"]
+                f"| {r['variable']} | value | {'absolute' if r['absolute'] else 'relative'} error "
+                "| wall (s) |", "|---|---|---|---|"]
         for p in r["points"]:
             out.append(f"| {p['setting']:g} | {p['value']:.10g} | {p['error']:.3e} | "
                        f"{p['wall_s']:.2f} |")

@@ -11,8 +11,6 @@ import numpy as np
 
 #: relative errors below this are round-off: no order can be read from them
 ROUNDOFF = 1e-12
-#: orders are fitted where the error is asymptotic: settings at most this (dt / reference)
-ASYMPTOTIC = 0.3
 TARGETS = (0.10, 0.05, 0.01)
 
 
@@ -36,11 +34,11 @@ def sweep(case, workdir, log=print) -> list:
     return points
 
 
-def fitted_order(points) -> float | None:
+def fitted_order(points, asymptotic: float) -> float | None:
     """Least-squares slope of log(error) against log(setting), over the asymptotic settings
-    (at most ASYMPTOTIC) whose errors are above round-off; None when fewer than two are."""
+    (at most ``asymptotic``) whose errors are above round-off; None when fewer than two are."""
     usable = [(p.setting, p.error) for p in points if p.error > ROUNDOFF and
-              p.setting <= ASYMPTOTIC]
+              p.setting <= asymptotic]
     if len(usable) < 2:
         return None
     x, y = np.log([u[0] for u in usable]), np.log([u[1] for u in usable])
@@ -58,18 +56,19 @@ def cheapest(points, target):
     return best
 
 
-def order_agrees(case, order, tolerance=0.5) -> bool:
+def order_agrees(case, order) -> bool:
     """The observed order matches the expected one (exact cases: no error above round-off)."""
     if case.expected_order is None:
         return order is None
-    return order is not None and abs(order - case.expected_order) <= tolerance
+    return order is not None and abs(order - case.expected_order) <= case.order_tolerance
 
 
 def summary(case, points) -> dict:
-    order = fitted_order(points)
+    order = fitted_order(points, case.asymptotic)
     return {"case": case.name, "title": case.title, "variable": case.variable,
             "quantity": case.quantity, "analytic": case.analytic, "critical_s": case.critical,
-            "absolute": case.absolute,
+            "absolute": case.absolute, "asymptotic": case.asymptotic,
+            "order_tolerance": case.order_tolerance,
             "expected_order": case.expected_order, "derivation": case.derivation,
             "observed_order": order, "agrees": order_agrees(case, order),
             "max_error": max(p.error for p in points),
