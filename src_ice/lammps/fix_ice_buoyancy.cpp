@@ -168,7 +168,7 @@ void FixIceBuoyancy::post_force(int /*vflag*/)
 // area (the footprint of a column), mass m, limit critical_step(k/m, 0) = 2/omega (core/timestep.h).
 // fix ice/drag's linearly implicit drag only widens it (docs/fix_ice_buoyancy.md), so it is left out.
 // Collective: the smallest limit over all ranks decides.
-void FixIceBuoyancy::check_heave_step()
+double FixIceBuoyancy::critical_heave_step()
 {
   const double weight = rho_w.value(lmp) * current_g();
   const bool column = shape.is_column();
@@ -186,6 +186,12 @@ void FixIceBuoyancy::check_heave_step()
   }
   double dtc = 1e300;
   MPI_Allreduce(&mine, &dtc, 1, MPI_DOUBLE, MPI_MIN, world);
+  return dtc;
+}
+
+void FixIceBuoyancy::check_heave_step()
+{
+  const double dtc = critical_heave_step();
   if (update->dt > dtc)
     error->all(FLERR,
                "{} {}: timestep {:.10g} exceeds the critical heave step {:.10g} (ratio {:.4f}): 2/omega with "

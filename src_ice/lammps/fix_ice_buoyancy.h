@@ -32,6 +32,8 @@ class FixIceBuoyancy : public FixIceWater {
   void copy_arrays(int, int, int) override;
   void set_arrays(int) override;
   double memory_usage() override;
+  // the smallest heave limit 2/omega over the group (collective; after init)
+  double critical_heave_step();
 
  private:
   static constexpr int NSUM = 4;    // energy, buoyant force, submerged measure, wet particles

@@ -286,11 +286,10 @@ double PairIceBase::init_one(int i, int j)
 // gamma_n/m*; tangential with the rotation of solid spheres, omega^2 = k_t (1/m_i + r_i^2/I_i + 1/m_j +
 // r_j^2/I_j) <= 3.5 k_t/m* (I >= 0.4 m r^2), rate <= 3.5 gamma_t/m*. Both omega and the rates grow as
 // the masses shrink and k_n grows, so the bounds give a safe step. Collective: every rank decides alike.
-void PairIceBase::check_time_step()
+double PairIceBase::critical_step(int *worst_i, int *worst_j)
 {
   const int n = atom->ntypes;
   double worst = DBL_MAX;
-  int wi = 0, wj = 0;
   for (int i = 1; i <= n; i++)
     for (int j = i; j <= n; j++) {
       const double s = stiffness_bound(i, j);
@@ -305,10 +304,17 @@ void PairIceBase::check_time_step()
       const double dtc = std::min(dt_n, dt_t);
       if (dtc < worst) {
         worst = dtc;
-        wi = i;
-        wj = j;
+        if (worst_i) *worst_i = i;
+        if (worst_j) *worst_j = j;
       }
     }
+  return worst;
+}
+
+void PairIceBase::check_time_step()
+{
+  int wi = 1, wj = 1;
+  const double worst = critical_step(&wi, &wj);
   if (update->dt > worst)
     error->all(FLERR,
                "Pair style {}: timestep {:.10g} exceeds the critical contact step {:.10g} (ratio {:.4f}) of "

@@ -34,6 +34,9 @@ class PairIceBase : public Pair {
   void write_data(FILE *) override;
   void write_data_all(FILE *) override;
   void *extract(const char *, int &) override;
+  // the critical contact step of the current masses and coefficients (collective); the stiffest
+  // type pair to worst_i, worst_j when given
+  double critical_step(int *worst_i = nullptr, int *worst_j = nullptr);
   double memory_usage() override;
 
   // what the 4th coefficient of pair_coeff is: a plastic pressure limit or a failure coefficient

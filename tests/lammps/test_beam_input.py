@@ -149,7 +149,7 @@ def test_newton_bond_on_without_breaking_runs(lmp):
 
 
 @pytest.mark.parametrize("cmd,text", [
-    ("compute c all ice/timestep 1", "Compute ice/timestep takes no arguments"),
+    ("compute c all ice/timestep 1", "Compute ice/timestep takes no argument but the keyword"),
     ("compute c all ice/beam/local x", "Compute ice/beam/local takes no arguments"),
     ("fix f all ice/beam/breaks 3", "Fix ice/beam/breaks takes no arguments"),
 ])
