@@ -9,6 +9,7 @@ import json
 import pytest
 
 from icedem.accuracy import __main__ as accuracy
+from icedem.accuracy import recommend
 
 # case: (predicted order, tolerance); None: exact, no error above round-off
 PREDICTED = {"bending_period": (2.0, 0.5), "torsion_period": (2.0, 0.5),
@@ -41,6 +42,10 @@ def test_smoke_writes_every_table_and_figure(smoke):
         settings = [p["setting"] for p in r["points"]]
         assert max(settings) / min(settings) >= (30 if r["critical_s"] > 0 else 2), r["case"]
     assert code == 0
+    # the closing section: a row per deck
+    assert "## Recommended settings" in page
+    for name in recommend.DECKS:
+        assert f"| {name} |" in page
 
 
 @pytest.mark.parametrize("case", list(PREDICTED))
@@ -78,3 +83,19 @@ def test_hexagonal_plate_converges_and_square_does_not(smoke):
     assert errors == sorted(errors, reverse=True) and errors[0] < 3e-3
     square = [p["error"] for p in _points(smoke[1], "plate_square")]
     assert min(square) > 0.03 and max(square) < 0.06
+
+
+def test_contact_factor_conversion_is_the_styles_own_limit(tmp_path):
+    """Without damping the contact style's limit is its tangential mode's, 2/omega_t with
+    omega_t^2 = 3.5 (k_t/k_n) omega_n^2 (docs/pair_ice_contact.md), so the ratio to 2/omega_n
+    is 1/sqrt(3.5 k_t/k_n), k_t/k_n = 2(1 - nu)/(2 - nu); damping only shortens it."""
+    nu = 0.3
+    assert recommend.contact_limit_ratio(0.0, tmp_path) == pytest.approx(
+        1 / (3.5 * 2 * (1 - nu) / (2 - nu)) ** 0.5, rel=1e-12)
+    assert recommend.contact_limit_ratio(0.3, tmp_path) < recommend.contact_limit_ratio(0.0, tmp_path)
+    names = ["restitution_zeta0", "restitution_zeta0.3", "restitution_zeta0.6", "heave_period"]
+    assert recommend.restitution_case(0.3, names) == "restitution_zeta0.3"
+    assert recommend.restitution_case(0.25, names) == "restitution_zeta0.3"
+    assert recommend.restitution_case(0.0, names) == "restitution_zeta0"
+    with pytest.raises(ValueError):
+        recommend.restitution_case(0.7, names)

@@ -2,6 +2,8 @@
 
     python -m icedem.accuracy --size smoke --out build/accuracy-smoke   (a few minutes; CI)
     python -m icedem.accuracy --size full                               (docs/accuracy.md)
+    python -m icedem.accuracy --rewrite     the page again from docs/accuracy/accuracy.json
+                                            (a seconds' run: only the recommended settings)
 """
 
 import argparse
@@ -12,7 +14,7 @@ from pathlib import Path
 
 from icedem import env
 
-from . import cases, report, static, study
+from . import cases, recommend, report, static, study
 
 
 def main(argv=None) -> int:
@@ -27,12 +29,23 @@ def main(argv=None) -> int:
     parser.add_argument("--only", nargs="*", default=None, help="run only these cases (names)")
     parser.add_argument("--work", type=Path, default=None,
                         help="scratch directory of the runs (default build/accuracy-SIZE-runs)")
+    parser.add_argument("--rewrite", action="store_true",
+                        help="write the page again from the stored results (OUT/accuracy/"
+                             "accuracy.json of an earlier --size full run), without rerunning "
+                             "the cases")
     args = parser.parse_args(argv)
     out = args.out or (env.ROOT / "docs" if args.size == "full" else
                        env.ROOT / "build" / "accuracy-smoke")
     figs = out / "accuracy"
     figs.mkdir(parents=True, exist_ok=True)
     work = args.work or env.ROOT / "build" / f"accuracy-{args.size}-runs"
+    if args.rewrite:
+        results = json.loads((figs / "accuracy.json").read_text())
+        (out / "accuracy.md").write_text(report.markdown(
+            results, f"python -m icedem.accuracy --size {args.size}", args.size,
+            recommend.markdown(results, work / "limits")))
+        print(f"accuracy: {out / 'accuracy.md'} written again from {figs / 'accuracy.json'}")
+        return 0
     start = time.time()
     results = []
     every = (cases.dynamic_cases(args.size, work) +
@@ -46,7 +59,8 @@ def main(argv=None) -> int:
         report.figure(figs / f"{case.name}.png", result)
         results.append(result)
     command = "python -m icedem.accuracy " + " ".join(argv if argv is not None else sys.argv[1:])
-    (out / "accuracy.md").write_text(report.markdown(results, command.strip(), args.size))
+    closing = recommend.markdown(results, work / "limits") if args.only is None else []
+    (out / "accuracy.md").write_text(report.markdown(results, command.strip(), args.size, closing))
     (figs / "accuracy.json").write_text(json.dumps(results, indent=1) + "\n")
     bad = [r["case"] for r in results if not r["agrees"]]
     print(f"accuracy: {len(results)} cases in {time.time() - start:.0f} s -> {out / 'accuracy.md'}"

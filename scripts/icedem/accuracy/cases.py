@@ -266,18 +266,10 @@ def contact_omega():
     return math.sqrt(E_CONTACT * R_SPHERE / 2 / (MASS / 2))
 
 
-def _restitution_run(factor, workdir, critical, zeta, phases=4):
-    """Restitution of a head-on impact at 1 m/s, as e_th + the RMS of e - e_th over ``phases``
-    contact onsets spread evenly over one step (the gap closes at 1 m/s): the error of one
-    impact depends on where in a step contact begins."""
-    dt = factor * critical
-    omega = contact_omega()
-    t_contact = math.pi / (omega * math.sqrt(1 - zeta * zeta))
-    errors = []
-    for k in range(phases):
-        gap = 1e-3 + (k + 0.5) / phases * 1.0 * dt
-        steps = int((2.5 * t_contact + gap) / dt) + 5
-        text = f"""
+def impact_deck(gap, zeta, dt):
+    """Two spheres approaching head-on at 1 m/s, ``gap`` apart, ice/contact with damping ratio
+    ``zeta`` and no friction or plastic limit, at step ``dt`` (the style's own check off)."""
+    return f"""
 units si
 atom_style sphere
 atom_modify map array
@@ -297,9 +289,21 @@ pair_coeff 1 1 {E_CONTACT} 0.3 0.0 0 {zeta}
 neighbor 0.1 bin
 fix move all nve/sphere
 timestep {dt!r}
-run {steps}
-print "e $((vx[2]-vx[1])/1.0:%.17g)"
 """
+
+
+def _restitution_run(factor, workdir, critical, zeta, phases=4):
+    """Restitution of a head-on impact at 1 m/s, as e_th + the RMS of e - e_th over ``phases``
+    contact onsets spread evenly over one step (the gap closes at 1 m/s): the error of one
+    impact depends on where in a step contact begins."""
+    dt = factor * critical
+    omega = contact_omega()
+    t_contact = math.pi / (omega * math.sqrt(1 - zeta * zeta))
+    errors = []
+    for k in range(phases):
+        gap = 1e-3 + (k + 0.5) / phases * 1.0 * dt
+        steps = int((2.5 * t_contact + gap) / dt) + 5
+        text = impact_deck(gap, zeta, dt) + f"run {steps}\nprint \"e $((vx[2]-vx[1])/1.0:%.17g)\"\n"
         e = _value(deck.run("impact", workdir / f"phase{k}", text=text).log, "e")
         errors.append(e - restitution(zeta))
     return restitution(zeta) + math.sqrt(np.mean(np.square(errors)))

@@ -66,7 +66,8 @@ def _order(x):
     return "exact" if x is None else f"{x:.2f}"
 
 
-def markdown(results: list, command: str, size: str) -> str:
+def markdown(results: list, command: str, size: str, closing: list = ()) -> str:
+    """The page; ``closing``: its last section's lines (the recommended settings)."""
     out = ["# Error against run time", "",
            f"Written by `{command}` (`--size {size}`). Each case runs at time steps from the "
            "critical step (or the natural time scale) down by 30x or more; its error is "
@@ -104,4 +105,5 @@ def markdown(results: list, command: str, size: str) -> str:
             out.append(f"| {p['setting']:g} | {p['value']:.10g} | {p['error']:.3e} | "
                        f"{p['wall_s']:.2f} |")
         out.append("")
+    out += list(closing)
     return "\n".join(out) + "\n"

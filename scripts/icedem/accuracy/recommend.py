@@ -1,0 +1,134 @@
+"""Recommended time steps per deck, from the closed-form studies.
+
+A deck's step must be accurate for every mode it uses: its bonds (bending, torsion and breaking
+cases), its contacts (the restitution case at the deck's contact damping ratio) and its heave
+(the heave case). For each mode the recommendation is the factor, over the critical step that
+mode's style itself checks (``compute ice/timestep all``, docs/compute_ice_timestep.md), at
+which the mode's cases meet the deck's error target. A deck's default step is accurate enough
+when ``dt <= factor x limit`` holds for every mode it uses.
+
+The bond and heave cases already step in fractions of their styles' limits. The restitution
+cases step in fractions of 2/omega_n of the undamped contact, which is longer than the style's
+limit (its damped normal and tangential modes, docs/pair_ice_contact.md), so their factors are
+converted with the ratio of the two, measured on the same impact by the style itself.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+from pathlib import Path
+
+from icedem import deck
+
+from . import cases
+
+#: the closed-form cases that stand for each mode of a deck
+MODE_CASES = {"bonds": ("bending_period", "torsion_period", "breaking_stretch"),
+              "heave": ("heave_period",)}
+RESTITUTION = "restitution_zeta"
+
+
+@dataclass
+class DeckAdvice:
+    """What a deck uses, the accuracy it needs, and why."""
+    modes: tuple        # of "bonds", "contacts", "heave"
+    zeta_c: float       # its contact damping ratio (contacts only)
+    target: float       # the error its headline outputs can bear in each mode
+    why: str            # why that target
+    resolution: str     # the resolution it should use, and the study behind it
+    damping: str        # the damping it should use, and why
+
+
+DECKS = {
+    "drop_drift": DeckAdvice(
+        ("heave",), 0.0, 0.01,
+        "a closed-form deck: its draft and drift are checked to 1 %",
+        "one sphere: none", "none: fix ice/drag dissipates the heave"),
+    "two_floe_2d": DeckAdvice(
+        ("bonds", "contacts", "heave"), 0.3, 0.05,
+        "its peak force is quoted to 5 % between resolutions and steps",
+        "4, 6, 8 particles through the thickness (input_decks/two_floe_2d/README.md's study)",
+        "bonds 0.1, contacts 0.3: numerical, to damp lattice ringing without changing the "
+        "quasi-static push"),
+    "ridge_3d": DeckAdvice(
+        ("bonds", "contacts", "heave"), 0.3, 0.05,
+        "its force statistics are compared between ridge lengths to a few per cent",
+        "one particle layer through the 0.95 m sheet (the plate's D matched by the beam width; "
+        "input_decks/ridge_3d/README.md)",
+        "contacts 0.3 (rubble collisions lose energy as in the paper's restitution); bonds 0.75"),
+    "floe_scale_2d": DeckAdvice(
+        ("contacts",), 0.3, 0.10,
+        "its localisation measures are compared between runs at 2 seed-to-seed standard "
+        "deviations, far above 10 % errors of a contact's restitution",
+        "whole floes as particles: no resolution parameter",
+        "contacts 0.3: numerical"),
+}
+
+
+def restitution_case(zeta: float, names) -> str:
+    """Of the case ``names``, the restitution case that stands for contacts of damping ratio
+    ``zeta``: the one at the nearest ratio at or above it (more damping needs the smaller
+    factor)."""
+    above = [float(n[len(RESTITUTION):]) for n in names if n.startswith(RESTITUTION)]
+    above = [z for z in above if z >= zeta - 1e-12]
+    if not above:
+        raise ValueError(f"no restitution case at or above zeta = {zeta}")
+    return f"{RESTITUTION}{min(above):g}"
+
+
+def contact_limit_ratio(zeta: float, workdir: Path) -> float:
+    """The contact style's critical step over 2/omega_n of the undamped contact, on the
+    restitution case's own impact, as the style reports it (compute ice/timestep all)."""
+    text = (cases.impact_deck(0.5, zeta, 1e-9) + "compute dtall all ice/timestep all\n"
+            "run 0\nprint \"limit $(c_dtall[2]:%.17g)\"\n")
+    log = deck.run("impact_limit", Path(workdir) / f"zeta{zeta:g}", text=text).log
+    return float(re.findall(r"^limit (\S+)$", log, flags=re.M)[-1]) * cases.contact_omega() / 2
+
+
+def factors(results: list, advice: DeckAdvice, workdir: Path) -> dict:
+    """mode -> the largest step factor over that mode's style limit that meets the target
+    (capped at 1: the styles refuse steps beyond their limits), with the case that sets it."""
+    by_case = {r["case"]: r for r in results}
+    key = f"{advice.target:g}"
+    out = {}
+    for mode in advice.modes:
+        if mode == "contacts":
+            name = restitution_case(advice.zeta_c, by_case)
+            setting = by_case[name]["cheapest"][key]
+            ratio = contact_limit_ratio(advice.zeta_c, workdir)
+            out[mode] = (None if setting is None else min(1.0, setting / ratio), name)
+        else:
+            picks = [(by_case[c]["cheapest"][key], c) for c in MODE_CASES[mode]]
+            if any(s is None for s, _ in picks):
+                out[mode] = (None, next(c for s, c in picks if s is None))
+            else:
+                out[mode] = min(picks)
+    return out
+
+
+def markdown(results: list, workdir: Path) -> list:
+    """The page's closing section: the recommended settings per deck."""
+    lines = ["## Recommended settings", "",
+             "For each deck: the modes it uses, the error target of its headline outputs, and "
+             "per mode the largest time step, as a factor of that mode's critical step "
+             "(`compute ice/timestep all`: bonds, contacts, heave), at which the closed-form "
+             "cases above meet the target; the case that sets it in brackets. A deck's default "
+             "step must satisfy dt <= factor x limit in every mode it uses "
+             "(tests/decks/test_deck_time_steps.py runs each deck and checks it). Contact "
+             "factors are the restitution case's, converted from 2/omega_n to the style's "
+             "damped limit; they are capped at 1, the largest step the styles accept.", "",
+             "| deck | target | bonds | contacts | heave | why this target | resolution | damping |",
+             "|---|---|---|---|---|---|---|---|"]
+    for name, advice in DECKS.items():
+        f = factors(results, advice, workdir)
+
+        def cell(mode):
+            if mode not in f:
+                return "–"
+            value, case = f[mode]
+            return f"none meets it ({case})" if value is None else f"{value:.2g} ({case})"
+        lines.append(f"| {name} | {advice.target * 100:g} % | {cell('bonds')} | {cell('contacts')} | "
+                     f"{cell('heave')} | {advice.why} | {advice.resolution} | {advice.damping} |")
+    lines.append("")
+    return lines
