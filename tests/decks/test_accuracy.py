@@ -8,6 +8,8 @@ import json
 
 import pytest
 
+from icedem import env
+
 from icedem.accuracy import __main__ as accuracy
 from icedem.accuracy import recommend
 
@@ -99,3 +101,15 @@ def test_contact_factor_conversion_is_the_styles_own_limit(tmp_path):
     assert recommend.restitution_case(0.0, names) == "restitution_zeta0"
     with pytest.raises(ValueError):
         recommend.restitution_case(0.7, names)
+
+
+def test_every_left_out_term_edits_the_deck():
+    """Each variant of the feature table (icedem.accuracy.features) changes the ridge deck's
+    text or variables, and the full model switches on the terms the deck leaves off: a deck
+    edit that stopped matching would make a variant the full model in silence (it raises)."""
+    from icedem.accuracy import features
+    full = features.full_text()
+    assert full != (env.ROOT / "input_decks" / "ridge_3d" / "in.ridge_3d").read_text()
+    for term in features.TERMS:
+        variant = features.variant_text(term)
+        assert variant != full or term.variables, term.name
