@@ -50,9 +50,14 @@ def main(argv=None) -> int:
     results = []
     every = (cases.dynamic_cases(args.size, work) +
              static.static_cases(args.size, cases.DT_FACTORS[args.size]))
+    budget_s = study.BUDGET_CORE_HOURS[args.size] * 3600
     for case in every:
         if args.only and case.name not in args.only:
             continue
+        if time.time() - start > budget_s:
+            print(f"accuracy: the {args.size} budget of {study.BUDGET_CORE_HOURS[args.size]} core-hours "
+                  f"is spent; {case.name} and the cases after it are not run", flush=True)
+            return 1
         print(f"accuracy: {case.name} ({case.title})", flush=True)
         result = study.summary(case, study.sweep(case, work, log=lambda m: print(m, flush=True)))
         report.write_csv(figs / f"{case.name}.csv", result)

@@ -7,6 +7,8 @@ from pathlib import Path
 
 from icedem.plotting import pyplot, save_figure
 
+from .study import BUDGET_CORE_HOURS
+
 
 def write_csv(path: Path, result: dict) -> Path:
     with open(path, "w", newline="") as fh:
@@ -73,7 +75,10 @@ def markdown(results: list, command: str, size: str, closing: list = ()) -> str:
            "critical step (or the natural time scale) down by 30x or more; its error is "
            "against the analytic value, its time the wall time of the run (engine start "
            "included). The figures plot error against that time, each point labelled with its "
-           "setting; the CSV beside each figure holds the numbers.", "",
+           "setting; the CSV beside each figure holds the numbers. Its stated cost: "
+           f"{BUDGET_CORE_HOURS['full']:g} core-hours (`--size smoke`: "
+           f"{BUDGET_CORE_HOURS['smoke']:g}); the study stops before a case that would start "
+           "past it.", "",
            "## Summary", "",
            "| case | varied | expected order | observed order | agrees | largest error | "
            "cheapest for 10 % | for 5 % | for 1 % |",

@@ -13,6 +13,11 @@ import numpy as np
 ROUNDOFF = 1e-12
 TARGETS = (0.10, 0.05, 0.01)
 
+#: the stated cost of each size (core-hours: the cases run one at a time, serially); a study
+#: stops before a case that would start past it (the full study took 0.18 core-hours on a
+#: loaded 2-core machine; the smoke study 20 s on a quiet one)
+BUDGET_CORE_HOURS = {"smoke": 0.1, "full": 0.5}
+
 
 @dataclass
 class Point:
