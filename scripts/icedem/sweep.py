@@ -34,9 +34,10 @@ from icedem.plotting import pyplot, save_figure
 from icedem.analysis import fit as fitmod
 from icedem.analysis import record as recmod
 
-#: Demo size (make demo): 3 particles through the thickness (the deck: 4), floes 8 h long
-#: (the deck: 10), pushed 1.5 h (the deck: 2) at the deck's speed, no dumps.
-DEMO = {"nlayers": 3, "Lratio": 8, "dpush": 1.5, "nout": 50, "ndump": 0}
+#: Demo size (make demo): 3 rows through the thickness (the deck: 4; the resolution study,
+#: icedem.two_floe_study, 4 to 8), floes 3 flexural lengths long and pushed 0.3 h at 0.1 m/s
+#: as in the deck, no dumps. Coarse: its numbers are not converged (README.md).
+DEMO = {"nlayers": 3, "dpush": 0.3, "nout": 50, "ndump": 0}
 DEMO_THICKNESSES = [0.5, 1.0, 1.5, 2.0, 3.0]
 #: Full (publication-like) size: the deck's defaults, with dumps for the stage pictures.
 FULL_THICKNESSES = [0.5, 1.0, 1.5, 2.0, 2.5, 3.0]

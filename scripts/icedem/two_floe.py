@@ -6,8 +6,10 @@ The deck is ``input_decks/two_floe_2d/in.two_floe_2d``; it builds its own lattic
 * runs the deck through the ``lammps`` Python module, serially or under ``mpirun``
   (:func:`run_deck`; ``python -m icedem.two_floe --help``),
 * reads its outputs (:func:`read_record`, :func:`read_summary`),
-* builds the same two-floe lattice as a LAMMPS data file (:func:`write_data_file`), and
-* gives the exact floating draft of that lattice (:func:`equilibrium_draft`), for tests.
+* builds the same two-floe hexagonal lattice as a LAMMPS data file (:func:`write_data_file`),
+* gives the lattice's bond modulus (:func:`bond_modulus`) and floating draft (:func:`draft`),
+* and reads a floating-beam run (``-var load beam``) into the bending stiffness it measures
+  (:func:`beam_stiffness`), for tests and the sweep.
 
 Everything is per metre of floe width (2D, unit depth).
 """
@@ -36,14 +38,14 @@ class DeckError(ValueError):
 
 def check_params(params: dict) -> dict:
     """Merge ``params`` into the defaults and check them; raise DeckError naming the variable."""
-    unknown = set(params) - set(DEFAULTS) - {"prefix"}
+    unknown = set(params) - set(DEFAULTS) - _TEXT
     if unknown:
         raise DeckError(f"two_floe_2d: unknown deck variable(s) {sorted(unknown)}; "
                         f"known: {sorted(DEFAULTS)}")
     p = dict(DEFAULTS)
     p.update(params)
     try:
-        num = {k: float(v) for k, v in p.items() if k != "prefix"}
+        num = {k: float(v) for k, v in p.items() if k not in _TEXT}
     except (TypeError, ValueError) as exc:
         raise DeckError(f"two_floe_2d: every deck variable must be a number ({exc})") from None
     rules = [
@@ -52,7 +54,10 @@ def check_params(params: dict) -> dict:
          "nlayers must be an integer >= 2 (particles through the thickness)"),
         ("vpush", num["vpush"] > 0, "push speed vpush must be > 0 m/s"),
         ("dpush", num["dpush"] > 0, "push distance dpush must be > 0 (in thicknesses)"),
-        ("Lratio", num["Lratio"] >= 2, "Lratio (floe length / thickness) must be >= 2"),
+        ("Lell", num["Lell"] > 0, "Lell (floe length / flexural length) must be > 0"),
+        ("tramp", num["tramp"] >= 0, "ramp time tramp must be >= 0 s"),
+        ("xsec", 0 < num["xsec"] <= 1, "xsec must lie in (0, 1]"),
+        ("core", 0 < num["core"] < 0.5, "core must lie in (0, 0.5) particle diameters"),
         ("gap", num["gap"] >= 0, "gap must be >= 0 particle diameters"),
         ("E", num["E"] > 0, "Young's modulus E must be > 0 Pa"),
         ("sigma_t", num["sigma_t"] > 0, "tensile strength sigma_t must be > 0 Pa"),
@@ -66,70 +71,78 @@ def check_params(params: dict) -> dict:
         ("nframes", num["nframes"] >= 0, "nframes must be >= 0"),
         ("nclamp", num["nclamp"] >= 0, "nclamp must be >= 0 columns"),
     ]
+    if str(p["load"]) not in ("push", "beam"):
+        raise DeckError(f"two_floe_2d: load must be push or beam, got {p['load']!r} (variable load)")
     for name, ok, message in rules:
         if not ok:
             raise DeckError(f"two_floe_2d: {message}, got {p[name]!r} (variable {name})")
     out = {k: (int(v) if k in _INTEGER else v) for k, v in num.items()}
-    if "prefix" in p:
-        out["prefix"] = str(p["prefix"])
+    out.update({k: str(p[k]) for k in _TEXT if k in p})
     return out
 
 
 _INTEGER = {"nlayers", "nout", "ndump", "nframes", "nthermo", "nclamp"}
+_TEXT = {"prefix", "load"}
 
 
 # ------------------------------------------------------------------------- geometry
-def segment_area(r: float, s: float) -> float:
-    """Area of the part of a disc of radius r below a line at height s above its bottom."""
-    s = min(max(s, 0.0), 2.0 * r)
-    theta = 2.0 * math.acos((r - s) / r)
-    return 0.5 * r * r * (theta - math.sin(theta))
+def plate_stiffness(E: float, nu: float, h: float) -> float:
+    """D = E h^3 / (12 (1 - nu^2)), the bending stiffness per metre of a plate (N m)."""
+    return E * h ** 3 / (12.0 * (1.0 - nu * nu))
 
 
-def equilibrium_draft(h: float, nlayers: int, rho_i: float, rho_w: float) -> float:
-    """Draft of a column of ``nlayers`` touching discs (diameter h/nlayers) floating freely.
+def flexural_length(D: float, rho_w: float, g: float) -> float:
+    """ell = (D / (rho_w g))^(1/4), the flexural length of a floating plate (m)."""
+    return (D / (rho_w * g)) ** 0.25
 
-    Archimedes on disc segments: sum_k A_seg(draft - k d) = nlayers pi r^2 rho_i/rho_w,
-    solved by Brent's method (independent of the deck's own bisection on theta - sin theta).
-    """
-    d = h / nlayers
-    r = 0.5 * d
-    target = nlayers * math.pi * r * r * rho_i / rho_w
-    return brentq(lambda draft: sum(segment_area(r, draft - k * d) for k in range(nlayers)) - target,
-                  0.0, h, xtol=1e-15 * h, rtol=4 * np.finfo(float).eps)
+
+def lattice_modulus(k: float, x: float) -> float:
+    """In-plane Young's modulus (per metre of depth) of a triangular lattice of beams with axial
+    stiffness k and shear stiffness k x^2: 2 sqrt(3) k (1 + x^2)/(3 + x^2)."""
+    return 2.0 * math.sqrt(3.0) * k * (1.0 + x * x) / (3.0 + x * x)
+
+
+def bond_modulus(E: float, nu: float, xsec: float) -> float:
+    """The bond modulus Eb that gives the lattice the plane-strain modulus E/(1 - nu^2), with a
+    1 m deep section of height xsec times the bond length (axial stiffness k = Eb xsec)."""
+    return E / (1.0 - nu * nu) / lattice_modulus(xsec, xsec)
+
+
+def draft(h: float, rho_i: float, rho_w: float) -> float:
+    """Floating draft h rho_i/rho_w: exact for particles that float as columns of their ice."""
+    return h * rho_i / rho_w
 
 
 def lattice(params: dict):
-    """Particle positions, floe ids and bonds of the deck's two-floe lattice.
+    """Particle positions, floe ids and bonds of the deck's two-floe hexagonal lattice.
 
-    Returns (xy [N,2], mol [N], diameter, bonds [M,2] of 0-based indices).
+    Rows j at y = level - draft + (j + 1/2) s, s = h/nlayers; even rows at x = (i + 1/4) a,
+    odd rows at (i + 3/4) a, a = 2 s/sqrt(3); bonds join the six neighbours at distance a.
+    Returns (xy [N,2], mol [N], diameter a, bonds [M,2] of 0-based indices).
     """
+    from scipy.spatial import cKDTree
+
     p = check_params(params)
     n = int(p["nlayers"])
-    d = p["h"] / n
-    ncol = int(round(p["Lratio"] * n))
-    draft = equilibrium_draft(p["h"], n, p["rho_i"], p["rho_w"])
+    s = p["h"] / n
+    a = 2.0 * s / math.sqrt(3.0)
+    ell = flexural_length(plate_stiffness(p["E"], p["nu"], p["h"]), p["rho_w"], p["g"])
+    ncol = int(round(p["Lell"] * ell / a))
+    y0 = p["level"] - draft(p["h"], p["rho_i"], p["rho_w"])
+    floes = (1,) if p["load"] == "beam" else (1, 2)
     xs, ys, mol = [], [], []
-    for floe in (1, 2):
-        x0 = 0.0 if floe == 1 else ncol * d + p["gap"] * d
-        for i in range(ncol):
-            for j in range(n):
-                xs.append(x0 + (i + 0.5) * d)
-                ys.append(p["level"] - draft + (j + 0.5) * d)
+    for floe in floes:
+        x0 = 0.0 if floe == 1 else ncol * a + p["gap"] * a
+        for j in range(n):
+            for i in range(ncol):
+                xs.append(x0 + (i + 0.25 + 0.5 * (j % 2)) * a)
+                ys.append(y0 + (j + 0.5) * s)
                 mol.append(floe)
     xy = np.column_stack([xs, ys])
     mol = np.asarray(mol)
-    bonds = []
-    for floe in (0, 1):
-        base = floe * ncol * n
-        for i in range(ncol):
-            for j in range(n):
-                a = base + i * n + j
-                if j + 1 < n:
-                    bonds.append((a, a + 1))
-                if i + 1 < ncol:
-                    bonds.append((a, a + n))
-    return xy, mol, d, np.asarray(bonds, dtype=int)
+    pairs = cKDTree(xy).query_pairs(r=1.05 * a, output_type="ndarray")
+    pairs = pairs[mol[pairs[:, 0]] == mol[pairs[:, 1]]]
+    return xy, mol, a, pairs[np.lexsort((pairs[:, 1], pairs[:, 0]))]
 
 
 def write_data_file(path, params: dict) -> Path:
@@ -139,11 +152,11 @@ def write_data_file(path, params: dict) -> Path:
     """
     p = check_params(params)
     xy, mol, d, bonds = lattice(p)
-    # density/disc in the deck: mass = rho_i pi r^2; the data file stores a 3D density with
-    # the same mass, as LAMMPS does for a disc: rho_3d = m / (4/3 pi r^3)
+    # mass = rho_i a s, the lattice cell; the data file stores a 3D density with the same
+    # mass, as LAMMPS does for a disc: rho_3d = m / (4/3 pi r^3)
     r = 0.5 * d
-    rho3d = p["rho_i"] * math.pi * r * r / (4.0 / 3.0 * math.pi * r ** 3)
-    pad = 0.5 * p["Lratio"] * p["h"]
+    rho3d = p["rho_i"] * d * p["h"] / p["nlayers"] / (4.0 / 3.0 * math.pi * r ** 3)
+    pad = 0.5 * (xy[:, 0].max() - xy[:, 0].min())
     lines = ["LAMMPS data file: two floes (icedem.two_floe.write_data_file)", "",
              f"{len(xy)} atoms", "2 atom types", f"{len(bonds)} bonds", "1 bond types", "",
              f"{xy[:, 0].min() - pad:.10g} {xy[:, 0].max() + pad:.10g} xlo xhi",
@@ -190,6 +203,35 @@ def read_summary(path) -> dict:
     return out
 
 
+def beam_deflection(D: float, P: float, L: float, rho_w: float, g: float) -> float:
+    """Centre deflection of a free floating beam of length L under a central line load P
+    (per metre), Hetenyi (1946, Beams on Elastic Foundation, ch. 4):
+    w0 = P beta/(2 rho_w g) (cosh bL + cos bL + 2)/(sinh bL + sin bL), beta = (rho_w g/(4D))^(1/4);
+    the infinite beam's P beta/(2 rho_w g) as L grows."""
+    k = rho_w * g
+    beta = (k / (4.0 * D)) ** 0.25
+    bl = beta * L
+    return P * beta / (2.0 * k) * (math.cosh(bl) + math.cos(bl) + 2.0) / (math.sinh(bl) + math.sin(bl))
+
+
+def beam_stiffness(workdir, rho_w: float = 1025.0, g: float = 9.81) -> dict:
+    """The bending stiffness per metre that a floating-beam run (``-var load beam``) measured:
+    its static centre deflection (Aitken's extrapolation of the last three records of the
+    damped settling, beam.dat) inverted through :func:`beam_deflection`."""
+    wd = Path(workdir)
+    summ = read_summary(wd / "summary.txt")
+    w = np.loadtxt(wd / "beam.dat")[:, 1]
+    w1, w2, w3 = w[-21], w[-11], w[-1]
+    den = (w3 - w2) - (w2 - w1)
+    w0 = w3 - (w3 - w2) ** 2 / den if den != 0 and abs(w3 - w2) < abs(w2 - w1) else w3
+    P, L = summ["P"], summ["Lf"]
+    D = brentq(lambda D: beam_deflection(D, P, L, rho_w, g) - w0, 1e-3 * summ["D_target"],
+               1e3 * summ["D_target"], rtol=1e-12)
+    return {"h": summ["h"], "nlayers": int(summ["nlayers"]), "P": P, "L": L, "w0": w0,
+            "w0_last": w3, "D": D, "D_target": summ["D_target"], "D_ratio": D / summ["D_target"],
+            "mass_per_length": summ["mass_per_length"], "ell": flexural_length(D, rho_w, g)}
+
+
 # ------------------------------------------------------------------------- running
 def run_deck(params: dict, workdir, nprocs: int = 1, deck_file: Path = DECK, timeout=None) -> Path:
     """Check the variables, then run the deck in ``workdir`` (created, icedem.deck.run); return
@@ -212,9 +254,9 @@ def main(argv=None) -> int:
     data.add_argument("path", help="data file to write (e.g. floes.data)")
     data.add_argument("--var", action="append", default=[], metavar="NAME=VALUE",
                       help="deck variable (repeatable), e.g. --var h=2.0")
-    draft = sub.add_parser("draft", help="print the lattice's equilibrium draft (m)")
-    draft.add_argument("--var", action="append", default=[], metavar="NAME=VALUE",
-                       help="deck variable (repeatable), e.g. --var h=2.0")
+    drf = sub.add_parser("draft", help="print the lattice's floating draft (m)")
+    drf.add_argument("--var", action="append", default=[], metavar="NAME=VALUE",
+                     help="deck variable (repeatable), e.g. --var h=2.0")
     args = parser.parse_args(argv)
     variables = {}
     for item in args.var:
@@ -232,8 +274,7 @@ def main(argv=None) -> int:
     elif args.cmd == "data":
         print(write_data_file(args.path, p))
     else:
-        print(equilibrium_draft(float(p["h"]), int(float(p["nlayers"])), float(p["rho_i"]),
-                                float(p["rho_w"])))
+        print(draft(p["h"], p["rho_i"], p["rho_w"]))
     return 0
 
 

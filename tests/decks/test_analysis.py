@@ -109,12 +109,14 @@ def write_dump(path, xy, radius, brk, steps):
 
 
 def test_mdanalysis_readers_and_snapshot(tmp_path):
-    params = {"h": 1.0, "nlayers": 3, "Lratio": 3}
+    params = {"h": 1.0, "nlayers": 3, "Lell": 0.25}
     data = two_floe.write_data_file(tmp_path / "floes.data", params)
     xy, mol, d, bonds = two_floe.lattice(params)
     u = readers.data_universe(data)
-    assert u.atoms.n_atoms == len(xy) == 2 * 3 * 9
-    assert len(u.bonds) == len(bonds) == 2 * (9 * 2 + 8 * 3)
+    ncol = 8  # round(0.25 ell / a), ell = 11.617 m, a = 2/(3 sqrt 3) m
+    assert u.atoms.n_atoms == len(xy) == 2 * 3 * ncol
+    # hexagonal lattice of 3 rows: ncol - 1 bonds along each row, 2 ncol - 1 between two rows
+    assert len(u.bonds) == len(bonds) == 2 * (3 * (ncol - 1) + 2 * (2 * ncol - 1))
     np.testing.assert_allclose(np.sort(u.atoms.positions[:, 1]), np.sort(xy[:, 1]), atol=1e-5)
     dump = tmp_path / "dump.lammpstrj"
     brk = np.arange(len(xy)) % 3

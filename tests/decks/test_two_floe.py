@@ -10,8 +10,9 @@ from decks_util import TWO_FLOE_STYLES, require_styles, run_deck_file
 from icedem import sweep, two_floe
 from icedem.analysis import record as recmod
 
-#: Tiny size: 2 particles through the thickness, floes 4 h long (2 x 16 particles), a short push.
-TINY = {"nlayers": 2, "Lratio": 4, "dpush": 1.5, "nout": 20, "vpush": 2.0}
+#: Tiny size: 2 rows through the thickness, floes one flexural length long (2 x 40 particles),
+#: pushed 0.2 h at 0.2 m/s after a 0.2 s ramp: past the peak in ~1e4 steps.
+TINY = {"nlayers": 2, "Lell": 1.0, "dpush": 0.2, "nout": 20, "vpush": 0.2, "tramp": 0.2}
 
 
 @pytest.mark.parametrize("name,value,text", [
@@ -19,7 +20,9 @@ TINY = {"nlayers": 2, "Lratio": 4, "dpush": 1.5, "nout": 20, "vpush": 2.0}
     ("vpush", 0.0, "push speed vpush must be > 0"),
     ("nlayers", 1, "nlayers must be >= 2"),
     ("rho_i", 1100.0, "need 0 < rho_i < rho_w (ice must float)"),
-    ("nclamp", 99, "the loading blocks (nclamp = 99 columns) must be shorter than the floe"),
+    ("nclamp", 999, "the loading blocks (nclamp = 999 columns) must be shorter than the floe"),
+    ("core", 0.5, "core must lie in (0, 0.5) particle diameters"),
+    ("load", "twist", "load must be push or beam"),
 ])
 def test_bad_deck_variable_stops_before_the_run(tmp_path, name, value, text):
     proc, log = run_deck_file(two_floe.DECK, tmp_path, {name: value})
@@ -30,7 +33,8 @@ def test_bad_deck_variable_stops_before_the_run(tmp_path, name, value, text):
 
 
 @pytest.mark.parametrize("name,value", [("h", -0.5), ("vpush", 0), ("dpush", -1), ("E", 0),
-                                        ("nlayers", 2.5), ("h", "thick")])
+                                        ("nlayers", 2.5), ("h", "thick"), ("load", "pull"),
+                                        ("core", 0.0), ("xsec", 1.5)])
 def test_driver_rejects_bad_variables(name, value):
     with pytest.raises(two_floe.DeckError, match=f"variable {name}|must be a number"):
         two_floe.check_params({name: value})
@@ -44,19 +48,24 @@ def test_driver_cli_bad_variable_exit_code(capsys):
     assert "ice thickness h must be > 0" in capsys.readouterr().err
 
 
-def test_deck_draft_matches_the_driver(tmp_path):
-    """The deck's bisection on theta - sin(theta) and the driver's on the summed segment areas
-    are independent; both solve Archimedes for the lattice column, so they agree to round-off
-    (1e-9 relative: 60 bisection halvings of 2 pi). Runs before any IceDEM style is used."""
-    for n in (2, 3, 5):
-        proc, log = run_deck_file(two_floe.DECK, tmp_path, {"h": 1.3, "nlayers": n, "Lratio": 2, "dpush": 1e-4})
-        assert re.search(r"equilibrium draft [-+.0-9eE]+ m \(continuum h\*rho_i/rho_w = 1.15415 m\)", log)
-        draft = two_floe.read_summary(tmp_path / "summary.txt")["draft_expected"]  # full precision
-        cont = 1.3 * 910 / 1025
-        expect = two_floe.equilibrium_draft(1.3, n, 910.0, 1025.0)
-        assert draft == pytest.approx(expect, rel=1e-9)
-        # a stack of discs floats within one particle radius of the continuum draft
-        assert abs(draft - cont) < 0.5 * 1.3 / n
+def test_deck_sizes_match_the_driver(tmp_path):
+    """The deck's lattice (its own formulas, in LAMMPS) and the driver's (icedem.two_floe) agree:
+    particle count, diameter, bond count and the bond modulus that gives the lattice the
+    plane-strain modulus E/(1 - nu^2), which the driver finds from the same closed form. Runs
+    before any IceDEM style is used."""
+    require_styles(*TWO_FLOE_STYLES)
+    for n in (2, 3):
+        params = {"h": 1.3, "nlayers": n, "Lell": 0.5, "dpush": 1e-4, "tramp": 0.0}
+        proc, log = run_deck_file(two_floe.DECK, tmp_path, params)
+        summ = two_floe.read_summary(tmp_path / "summary.txt")
+        xy, mol, a, bonds = two_floe.lattice(params)
+        assert summ["ncol"] * n * 2 == len(xy)
+        assert summ["d"] == pytest.approx(a, rel=1e-12)
+        assert summ["nbonds"] == len(bonds)
+        eb = float(re.search(r"bond modulus ([-+.0-9eE]+) Pa", log).group(1))
+        assert eb == pytest.approx(two_floe.bond_modulus(2.0e9, 0.3, 0.1), rel=1e-5)
+        # the lattice's modulus with that bond is the plane-strain modulus (per metre of depth)
+        assert two_floe.lattice_modulus(eb * 0.1, 0.1) == pytest.approx(2.0e9 / 0.91, rel=1e-5)
 
 
 @pytest.fixture(scope="module")
@@ -86,12 +95,12 @@ def test_tiny_deck_serial_and_two_ranks(tiny_runs):
 def test_floes_float_at_the_lattice_draft_before_contact(tiny_runs):
     rec = two_floe.read_record(tiny_runs[0] / "record.dat")
     res = recmod.analyse(rec)
-    expect = two_floe.equilibrium_draft(1.0, TINY["nlayers"], 910.0, 1025.0)
+    expect = two_floe.draft(1.0, 910.0, 1025.0)
     d = 1.0 / TINY["nlayers"]
     pre = rec["disp_m"] < res["d_contact"]
     assert pre.sum() >= 2
-    # the lattice starts at its exact draft and the push is horizontal: before contact the mean
-    # heave stays within 1e-3 of a particle diameter (what is left is bond sag under gravity)
+    # columns float exactly at h rho_i/rho_w and the push is horizontal: before contact the mean
+    # heave stays within 1e-3 of a row spacing (what is left is bond sag under gravity)
     for key in ("draftL_m", "draftR_m"):
         assert np.max(np.abs(rec[key][pre] - expect)) < 1e-3 * d
 
@@ -99,17 +108,31 @@ def test_floes_float_at_the_lattice_draft_before_contact(tiny_runs):
 def test_no_bond_breaks_before_contact(tiny_runs):
     rec = two_floe.read_record(tiny_runs[0] / "record.dat")
     res = recmod.analyse(rec)
-    h, n = 1.0, TINY["nlayers"]
-    gap = two_floe.DEFAULTS["gap"] * h / n
-    # the whole pushed floe starts at vpush, so the floes touch when the push has closed the gap;
-    # the held end feels it one elastic-wave crossing of the right floe (length Lratio h,
-    # speed sqrt(E/rho_i)) later, within two record intervals
+    summ = two_floe.read_summary(tiny_runs[0] / "summary.txt")
+    gap = two_floe.DEFAULTS["gap"] * summ["d"]
+    # the floe starts at rest and moves with the pusher, so the floes touch when the push has
+    # closed the gap; the held end feels it one elastic-wave crossing of the right floe (length
+    # Lf, speed sqrt(E/rho_i)) later, within two record intervals
     c = math.sqrt(two_floe.DEFAULTS["E"] / two_floe.DEFAULTS["rho_i"])
-    ddisp = rec["disp_m"][1] - rec["disp_m"][0]
-    assert gap - ddisp <= res["d_contact"] <= gap + TINY["vpush"] * TINY["Lratio"] * h / c + 2 * ddisp
+    ddisp = np.max(np.diff(rec["disp_m"]))
+    assert gap - ddisp <= res["d_contact"] <= gap + TINY["vpush"] * summ["Lf"] / c + 2 * ddisp
     assert res["broken_before_contact"] == 0
     assert np.all(rec["nbroken"][rec["disp_m"] <= max(gap, res["d_contact"])] == 0)
     assert rec["nbroken"][-1] > 0  # bonds do break later, so the check above is not empty
+
+
+def test_tiny_deck_pushes_past_its_peak_within_the_overlap_bound(tiny_runs):
+    """The push goes past the peak (the force falls below half of it), and the largest overlap
+    that fix ice/guard measured over the run stays below the bound the core law promises
+    (2 core particle diameters = 4 core radii, docs/pair_ice_contact.md)."""
+    rec = two_floe.read_record(tiny_runs[0] / "record.dat")
+    res = recmod.analyse(rec)
+    summ = two_floe.read_summary(tiny_runs[0] / "summary.txt")
+    assert res["d_peak"] < rec["disp_m"][-1]
+    assert rec["Fpush_N_per_m"][-1] < 0.5 * res["F_peak"]
+    assert summ["overlap_bound_r"] == pytest.approx(4 * two_floe.DEFAULTS["core"])
+    assert rec["overlap_max_r"].max() == pytest.approx(summ["overlap_max_r"], rel=1e-5)  # %.6g
+    assert 0 < summ["overlap_max_r"] < summ["overlap_bound_r"]
 
 
 def test_energy_budget_closes_before_failure(tiny_runs):
@@ -181,7 +204,8 @@ def test_dumps_open_in_mdanalysis_with_their_bonds(tmp_path):
     u = readers.universe(wd / "dump.lammpstrj", wd / "initial.data")
     assert len(u.bonds) == summary["nbonds"]
     first = next(readers.frames(u))
-    # true coordinates: the floes' bottoms sit at the deck's draft below the water line y = 0
-    # (plain MDAnalysis would put them at the box bottom, shrink-wrapped and moving)
-    bottom = (first["xy"][:, 1] - first["radius"]).min()
-    assert bottom == pytest.approx(-summary["draft_expected"], abs=0.01 * 1.0 / TINY["nlayers"])
+    # true coordinates: the lowest row sits half a row spacing above the floe's bottom, at the
+    # deck's draft below the water line y = 0 (plain MDAnalysis would put it at the box bottom,
+    # shrink-wrapped and moving)
+    s = 1.0 / TINY["nlayers"]
+    assert first["xy"][:, 1].min() == pytest.approx(-summary["draft_expected"] + 0.5 * s, abs=0.01 * s)

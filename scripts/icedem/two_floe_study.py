@@ -1,0 +1,301 @@
+"""Resolution study of the two-floe deck: bending stiffness, cost, convergence, mechanism.
+
+``python -m icedem.two_floe_study {beam,runs,checks,report} --out DIR`` (README.md of
+input_decks/two_floe_2d, "Resolution study", gives the commands that made results/study):
+
+* ``beam``    the floating-beam point load (``-var load beam``) at every resolution: the
+              lattice's measured bending stiffness D (and mass per metre), ``beam.csv``;
+* ``runs``    the push at every thickness and resolution of the study grid, one run at a time
+              under ``nice``; a run whose ``result.json`` exists is kept (rerun to resume);
+* ``checks``  the convergence checks at one thickness: dt/2, push speed/2, floes twice as long;
+* ``report``  the table (``study.csv``), the per-resolution power-law fits with 95 % intervals
+              (``fits.json``), the tolerance verdicts and the figures, from the runs in DIR.
+
+The tolerances are fixed here, before any run (:data:`TOLERANCE`).
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import math
+import resource
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+from scipy import stats
+
+from icedem import deck, two_floe
+from icedem.analysis import record as recmod
+
+THICKNESSES = [0.5, 1.0, 1.5, 2.0, 2.5, 3.0]
+RESOLUTIONS = [4, 6, 8]
+#: the finest resolution only at these thicknesses (its cost, README.md "Cost")
+FINEST_AT = [0.5, 1.5, 3.0]
+#: the study's push: 0.15 h at 0.1 m/s after a 1 s ramp (the peak comes at < 0.06 h), 40 frames
+STUDY = {"dpush": 0.15, "nframes": 40, "nout": 50}
+#: the floating-beam test: one floe 6 flexural lengths long, h = 2 m, centre deflection 0.02 h
+BEAM = {"load": "beam", "Lell": 6.0, "h": 2.0, "tsettle": 3.0}
+#: the convergence checks, at one thickness and resolution
+CHECK_H, CHECK_N = 1.0, 6
+CHECKS = {"dt/2": {"dtfactor": 0.25}, "speed/2": {"vpush": 0.05}, "length x2": {"Lell": 6.0}}
+#: stated before the runs: the largest relative change of the peak force each check allows
+TOLERANCE = {"resolution": 0.05, "dt/2": 0.05, "speed/2": 0.05, "length x2": 0.05}
+NICE = 10
+
+
+def run_case(params: dict, wd: Path, log=print) -> dict:
+    """One deck run in ``wd`` (kept if its result.json exists): its record, where and at which
+    force the first bonds broke, its largest overlap, CPU and wall time."""
+    wd = Path(wd)
+    done = wd / "result.json"
+    if done.exists():
+        return json.loads(done.read_text())
+    p = {k: v for k, v in two_floe.check_params(params).items() if k != "prefix"}
+    cpu0 = resource.getrusage(resource.RUSAGE_CHILDREN).ru_utime
+    t0 = time.time()
+    deck.run(two_floe.DECK, wd, p, nice=NICE)
+    res = {"wall_s": time.time() - t0,
+           "cpu_s": resource.getrusage(resource.RUSAGE_CHILDREN).ru_utime - cpu0}
+    res.update(two_floe.read_summary(wd / "summary.txt"))
+    res["natoms"] = int(2 * res["ncol"] * res["nlayers"])
+    if p["load"] == "push":
+        rec = two_floe.read_record(wd / "record.dat")
+        res.update(recmod.analyse(rec))
+        res["overlap_max_r"] = float(rec["overlap_max_r"].max())
+        res.update(first_break(wd, res))
+    else:
+        res.update(two_floe.beam_stiffness(wd, p["rho_w"], p["g"]))
+    done.write_text(json.dumps(res, indent=2) + "\n")
+    log(f"  {wd}: {res['cpu_s']:.0f} s CPU, {res['wall_s']:.0f} s wall")
+    return res
+
+
+def first_break(wd: Path, res: dict) -> dict:
+    """Where the first bonds broke: the first dump frame with a broken bond, its broken
+    particles' mean distance from the initial contact line (m) and height above the floe's
+    mid-plane (in h)."""
+    from icedem.analysis import snapshots
+
+    frames = snapshots.load_frames(wd / "initial.data", wd / "dump.lammpstrj")
+    x_contact = res["Lf"] + 0.5 * two_floe.DEFAULTS["gap"] * res["d"]
+    mid = -res["draft_expected"] + 0.5 * res["h"]
+    for f in frames:
+        hit = f["v_brk"] > 0
+        if hit.any():
+            x, y = f["xy"][hit, 0], f["xy"][hit, 1]
+            return {"break_x_m": float(np.mean(np.abs(x - x_contact))),
+                    "break_y_h": float((np.mean(y) - mid) / res["h"]),
+                    "break_step": int(f["step"]), "break_nparticles": int(hit.sum())}
+    return {"break_x_m": None, "break_y_h": None, "break_step": None, "break_nparticles": 0}
+
+
+def grid():
+    """(h, nlayers) of the study: every h at 4 and 6 rows, the finest at FINEST_AT."""
+    return [(h, n) for n in RESOLUTIONS for h in THICKNESSES if n < max(RESOLUTIONS) or h in FINEST_AT]
+
+
+def case_dir(out: Path, h: float, n: int, tag: str = "") -> Path:
+    return Path(out) / f"n{n}" / f"h{h:g}{tag}"
+
+
+# ------------------------------------------------------------------------- fits and closed forms
+def power_fit(h, f, level: float = 0.95) -> dict:
+    """F = A h^b by least squares in log-log; A, b with two-sided ``level`` intervals from
+    Student's t with n - 2 degrees of freedom."""
+    lh, lf = np.log(np.asarray(h, float)), np.log(np.asarray(f, float))
+    n = len(lh)
+    r = stats.linregress(lh, lf)
+    t = stats.t.ppf(0.5 + 0.5 * level, n - 2) if n > 2 else float("nan")
+    b_half = t * r.stderr
+    a_half = t * r.intercept_stderr
+    return {"n": n, "exponent": r.slope, "exponent_lo": r.slope - b_half, "exponent_hi": r.slope + b_half,
+            "prefactor": math.exp(r.intercept), "prefactor_lo": math.exp(r.intercept - a_half),
+            "prefactor_hi": math.exp(r.intercept + a_half), "level": level}
+
+
+def closed_forms(h: float, D: float, p: dict) -> dict:
+    """Per metre of width (N/m): crushing of the whole face, sigma_p h; flexural failure of the
+    section under a centric and an edge (eccentricity h/2) load, sigma_t h and sigma_t h/4
+    (sigma_t = F/h + 6 F e/h^2); buckling of an infinite floating beam, 2 sqrt(rho_w g D)."""
+    return {"F_crush": p["sigma_p"] * h, "F_flex_centric": p["sigma_t"] * h,
+            "F_flex_edge": p["sigma_t"] * h / 4.0,
+            "F_buckle": 2.0 * math.sqrt(p["rho_w"] * p["g"] * D)}
+
+
+def mechanism(row: dict) -> str:
+    """What set the peak, from where the first bonds broke and the force at failure."""
+    if row.get("break_x_m") is None:
+        return "no bond broke"
+    if row["F_peak"] >= 0.9 * row["F_buckle"]:
+        return "buckling"
+    if row["break_x_m"] <= 2.0 * row["h"]:
+        return "edge failure at the contact"
+    return f"flexural crack {row['break_x_m'] / row['ell']:.2g} ell from the contact"
+
+
+# ------------------------------------------------------------------------- commands
+def cmd_beam(out: Path, log=print):
+    rows = [run_case(dict(BEAM, nlayers=n), Path(out) / "beam" / f"n{n}", log) for n in RESOLUTIONS]
+    keys = ["nlayers", "h", "P", "L", "w0", "D", "D_target", "D_ratio", "mass_per_length", "ell",
+            "cpu_s"]
+    write_csv(Path(out) / "beam.csv", rows, keys)
+    return rows
+
+
+def measured_D(out: Path) -> dict:
+    """nlayers -> D/D_target from beam.csv (the lattice's ratio is the same at every h)."""
+    with open(Path(out) / "beam.csv") as fh:
+        return {int(r["nlayers"]): float(r["D_ratio"]) for r in csv.DictReader(fh)}
+
+
+def cmd_runs(out: Path, log=print):
+    for h, n in grid():
+        log(f"h = {h:g} m, {n} rows")
+        run_case(dict(STUDY, h=h, nlayers=n), case_dir(out, h, n), log)
+
+
+def cmd_checks(out: Path, log=print):
+    run_case(dict(STUDY, h=CHECK_H, nlayers=CHECK_N), case_dir(out, CHECK_H, CHECK_N), log)
+    for name, change in CHECKS.items():
+        tag = "_" + name.replace("/", "").replace(" ", "")
+        log(f"check {name} at h = {CHECK_H:g} m, {CHECK_N} rows")
+        run_case(dict(STUDY, h=CHECK_H, nlayers=CHECK_N, **change), case_dir(out, CHECK_H, CHECK_N, tag), log)
+
+
+def write_csv(path: Path, rows, keys):
+    with open(path, "w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(keys)
+        for r in rows:
+            w.writerow(["" if r.get(k) is None else r.get(k) for k in keys])
+    return path
+
+
+STUDY_KEYS = ["h", "nlayers", "natoms", "steps", "dt", "cpu_s", "wall_s", "D", "ell", "Lf_over_ell",
+              "F_peak", "F_first", "d_peak", "nbroken_end", "overlap_max_r", "overlap_bound_r",
+              "break_x_m", "break_y_h", "F_crush", "F_flex_centric", "F_flex_edge", "F_buckle",
+              "mechanism"]
+
+
+def study_rows(out: Path) -> list:
+    ratio = measured_D(out)
+    p = two_floe.DEFAULTS
+    rows = []
+    for h, n in grid():
+        f = case_dir(out, h, n) / "result.json"
+        if not f.exists():
+            continue
+        r = json.loads(f.read_text())
+        D = ratio[n] * two_floe.plate_stiffness(p["E"], p["nu"], h)
+        r.update(D=D, ell=two_floe.flexural_length(D, p["rho_w"], p["g"]), **closed_forms(h, D, p))
+        r["Lf_over_ell"] = r["Lf"] / r["ell"]
+        r["mechanism"] = mechanism(r)
+        rows.append(r)
+    return rows
+
+
+def checks_table(out: Path) -> list:
+    base = case_dir(out, CHECK_H, CHECK_N) / "result.json"
+    if not base.exists():
+        return []
+    f0 = json.loads(base.read_text())["F_peak"]
+    rows = []
+    for name in CHECKS:
+        f = case_dir(out, CHECK_H, CHECK_N, "_" + name.replace("/", "").replace(" ", "")) / "result.json"
+        if f.exists():
+            fp = json.loads(f.read_text())["F_peak"]
+            change = fp / f0 - 1.0
+            rows.append({"check": name, "F_peak": fp, "F_peak_base": f0, "change": change,
+                         "tolerance": TOLERANCE[name], "holds": abs(change) < TOLERANCE[name]})
+    return rows
+
+
+def resolution_table(rows) -> list:
+    """Peak-force change between the two finest resolutions run at each h."""
+    out = []
+    for h in THICKNESSES:
+        at = sorted((r for r in rows if r["h"] == h), key=lambda r: r["nlayers"])
+        if len(at) >= 2:
+            a, b = at[-2], at[-1]
+            change = b["F_peak"] / a["F_peak"] - 1.0
+            out.append({"h": h, "coarse": a["nlayers"], "fine": b["nlayers"], "change": change,
+                        "holds": abs(change) < TOLERANCE["resolution"]})
+    return out
+
+
+def cmd_report(out: Path, log=print) -> dict:
+    out = Path(out)
+    rows = study_rows(out)
+    write_csv(out / "study.csv", rows, STUDY_KEYS)
+    fits = {}
+    for n in RESOLUTIONS:
+        at = [r for r in rows if r["nlayers"] == n]
+        if len(at) >= 3:
+            fits[str(n)] = power_fit([r["h"] for r in at], [r["F_peak"] for r in at])
+    doc = {"fits": fits, "resolution": resolution_table(rows), "checks": checks_table(out),
+           "tolerance": TOLERANCE}
+    doc["converged"] = bool(doc["resolution"] and doc["checks"]
+                            and all(x["holds"] for x in doc["resolution"] + doc["checks"]))
+    (out / "fits.json").write_text(json.dumps(doc, indent=2) + "\n")
+    plot_strength(rows, fits, out / "strength_resolution.png")
+    for n, f in fits.items():
+        log(f"{n} rows: F = {f['prefactor'] / 1e3:.4g} kN/m (h/1 m)^b, b = {f['exponent']:.3f} "
+            f"[{f['exponent_lo']:.3f}, {f['exponent_hi']:.3f}] (95 %)")
+    for x in doc["resolution"] + doc["checks"]:
+        log(f"  {x.get('check', 'resolution h = %g m' % x.get('h', 0))}: change {100 * x['change']:+.1f} %"
+            f" ({'holds' if x['holds'] else 'fails'})")
+    return doc
+
+
+def plot_strength(rows, fits, path):
+    from icedem.plotting import pyplot, save_figure
+
+    plt = pyplot()
+    fig, ax = plt.subplots(figsize=(6.5, 4.5))
+    for n in RESOLUTIONS:
+        at = sorted((r for r in rows if r["nlayers"] == n), key=lambda r: r["h"])
+        if not at:
+            continue
+        h = np.array([r["h"] for r in at])
+        line, = ax.plot(h, [r["F_peak"] / 1e3 for r in at], "o", label=f"peak force, {n} rows")
+        if str(n) in fits:
+            f = fits[str(n)]
+            hh = np.linspace(h.min(), h.max(), 50)
+            ax.plot(hh, f["prefactor"] * hh ** f["exponent"] / 1e3, "-", color=line.get_color(), lw=1,
+                    label=f"fit, exponent {f['exponent']:.2f} [{f['exponent_lo']:.2f}, {f['exponent_hi']:.2f}]")
+    hs = np.array(sorted({r["h"] for r in rows}))
+    if len(hs):
+        fine = {r["h"]: r for r in rows}
+        ax.plot(hs, [fine[h]["F_flex_centric"] / 1e3 for h in hs], "k--", lw=1, label=r"$\sigma_t h$")
+        ax.plot(hs, [fine[h]["F_flex_edge"] / 1e3 for h in hs], "k:", lw=1, label=r"$\sigma_t h/4$")
+        ax.plot(hs, [fine[h]["F_buckle"] / 1e3 for h in hs], "k-.", lw=1, label=r"$2\sqrt{\rho_w g D}$")
+    ax.set_xlabel("ice thickness h (m)")
+    ax.set_ylabel("force (kN per m width)")
+    ax.set_yscale("log")
+    ax.set_xscale("log")
+    ax.set_title("Two-floe peak force against thickness, by resolution")
+    ax.legend(fontsize=7)
+    ax.grid(alpha=0.3, which="both")
+    save_figure(fig, path, dpi=130)
+    return path
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m icedem.two_floe_study",
+                                     description=__doc__.split("\n\n")[0])
+    parser.add_argument("command", choices=["beam", "runs", "checks", "report"])
+    parser.add_argument("--out", default="demo_output/two_floe_study", help="output directory")
+    args = parser.parse_args(argv)
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    log = lambda m: print(m, flush=True)  # noqa: E731
+    {"beam": cmd_beam, "runs": cmd_runs, "checks": cmd_checks, "report": cmd_report}[args.command](out, log)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
