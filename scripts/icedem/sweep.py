@@ -168,6 +168,19 @@ def plot_energy(result, out, path):
     return path
 
 
+def stamp(png: Path, label: str) -> None:
+    """Write ``label`` across the top of a saved figure (so a coarse run is never taken for a
+    converged one)."""
+    plt = pyplot()
+    img = plt.imread(png)
+    fig = plt.figure(figsize=(img.shape[1] / 100, img.shape[0] / 100 + 0.35), dpi=100)
+    fig.figimage(img, 0, 0)
+    fig.text(0.5, 1.0 - 0.15 / (img.shape[0] / 100 + 0.35), label, ha="center", va="center",
+             color="firebrick", fontsize=10)
+    fig.savefig(png, dpi=100)
+    plt.close(fig)
+
+
 def classify_post_failure(frame, h: float) -> str:
     """What the floes did after failure, from one frame (the last is clearest).
 
@@ -235,7 +248,9 @@ def plot_stages(result, out, path):
     return path
 
 
-def postprocess(results, out, params, progress=print) -> dict:
+def postprocess(results, out, params, progress=print, label=None) -> dict:
+    """Table, fit and figures of a sweep; ``label`` (e.g. the demo's "coarse, not converged")
+    is written on every figure."""
     out = Path(out)
     fit = fitmod.fit_kic([r["h"] for r in results], [r["F_peak"] for r in results])
     fit_first = fitmod.fit_kic([r["h"] for r in results], [r.get("F_first", r["F_peak"]) for r in results])
@@ -253,6 +268,10 @@ def postprocess(results, out, params, progress=print) -> dict:
         pic = plot_stages(r, out, out / f"stages_h{r['h']:g}.png")
         if pic:
             files.append(pic)
+    if label:
+        for f in files:
+            if f.suffix == ".png":
+                stamp(f, label)
     progress(f"K_Ic = {fit['K_Ic'] / 1e3:.4g} ± {fit['K_Ic_stderr'] / 1e3:.2g} kN m^-5/2 "
              f"(free power-law exponent {fit['free_exponent']:.3f} ± {fit['free_exponent_stderr']:.2g})")
     for f in files:
@@ -305,7 +324,9 @@ def main(argv=None) -> int:
           f"each, output in {args.out}")
     t0 = time.time()
     results = run_sweep(hs, params, args.out, jobs=args.jobs, nprocs=args.nprocs)
-    postprocess(results, args.out, params)
+    label = None if args.full or args.var else ("make demo: coarse (3 rows through the thickness), "
+                                                "not resolution-converged; see the two-floe README")
+    postprocess(results, args.out, params, label=label)
     print(f"done in {time.time() - t0:.0f} s")
     return 0
 

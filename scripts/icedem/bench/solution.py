@@ -1,16 +1,13 @@
 """Time to solution: the two-floe thickness sweep (input_decks/two_floe_2d) and the 3D ridge.
 
-The two-floe deck runs here at its own default size, with its push shortened to ``fraction`` of
-the full push distance (``-var dpush``; everything else at the deck's defaults), and the last
-``steps`` steps of that push are timed (the deck's final ``run ${npush}`` is split in two, the
-first part untimed): so the rate is measured with the floes in contact and breaking, not on the
-approach. Its measured seconds per step then give the cost of the whole sweep: the deck's step count for each thickness (computed
-with the deck's own formulas, npush = dpush h / vpush / dt with dt = dtfactor d / sqrt(E/rho_i)
-and d = h / nlayers) times the thicknesses of the sweep driver (icedem.sweep), in core-hours:
-core-hours = steps x ranks x (seconds per step) / 3600.
+The two-floe deck runs here at its own default resolution at every thickness of the sweep
+driver (icedem.sweep), with its push shortened to ``fraction`` of the full distance and no ramp
+(``-var dpush``, ``-var tramp 0``), and the last ``steps`` steps of that push are timed (the
+deck's final ``run ${npush}`` is split in two, the first part untimed). The deck prints its own
+time step; the full push is the deck's npush = (dpush h / vpush + tramp/2) / dt steps, and
+core-hours = steps x ranks x (seconds per step) / 3600, summed over the thicknesses.
 """
 
-import math
 import re
 from pathlib import Path
 
@@ -20,7 +17,7 @@ from . import logparse, runner
 
 DECK_NAME = "two_floe_2d"
 # the deck's defaults that set its step count (checked against the deck text at run time)
-_KEYS = ("h", "nlayers", "Lratio", "vpush", "dpush", "E", "rho_i", "dtfactor")
+_KEYS = ("h", "nlayers", "Lell", "vpush", "dpush", "tramp")
 
 
 RIDGE_LENGTHS = (10.0, 30.0, 60.0)      # the study's ridge lengths L (m)
@@ -102,24 +99,54 @@ def ridge(decks: Path, workdir: Path, steps, warm, nice, log):
     return res
 
 
-def push_steps(p):
-    """The deck's step count of the push, from its own formulas."""
-    d = p["h"] / p["nlayers"]
-    dt = p["dtfactor"] * d / math.sqrt(p["E"] / p["rho_i"])
-    return round(p["dpush"] * p["h"] / p["vpush"] / dt), dt
+_DECK_STEP = re.compile(r"two_floe_2d: critical step .* dt ([-+.0-9eE]+) s, (\d+) steps")
+
+
+def full_push_steps(p, h, dt):
+    """The deck's own count of push steps (its ``npush`` line) at thickness h and step dt."""
+    return round((p["dpush"] * h / p["vpush"] + 0.5 * p["tramp"]) / dt)
 
 
 def sweep_thicknesses():
     try:
         from icedem import sweep
-        return {"full": list(sweep.FULL_THICKNESSES), "demo": list(sweep.DEMO_THICKNESSES),
-                "demo_params": dict(sweep.DEMO), "source": "icedem.sweep.FULL_THICKNESSES"}
+        return {"full": list(sweep.FULL_THICKNESSES), "source": "icedem.sweep.FULL_THICKNESSES"}
     except Exception:  # the driver is not there (yet): fall back to the deck's own thickness
-        return {"full": None, "demo": [], "demo_params": {},
-                "source": "icedem.sweep not found: the deck's default thickness only"}
+        return {"full": None, "source": "icedem.sweep not found: the deck's default thickness only"}
+
+
+def _two_floe_at(text, p, h, workdir, steps, fraction, nice, log):
+    """One shortened run of the deck at thickness h: its push cut to ``fraction`` of the
+    full distance and no ramp, the last ``steps`` steps timed; the deck's log gives its time
+    step, particle count and rate."""
+    split = re.compile(r"^run\s+\$\{npush\}\s*$", flags=re.M)
+    if len(split.findall(text)) != 1:
+        raise ValueError("the two-floe deck's final `run ${npush}` could not be found")
+    timed = split.sub(f"run $(v_npush-{steps}) post no\nrun {steps}", text)
+    workdir.mkdir(parents=True, exist_ok=True)
+    head = (f"variable h index {h:g}\nvariable dpush index {fraction * p['dpush']:.10g}\n"
+            f"variable tramp index 0\nvariable prefix index {workdir}/\nvariable nout index {steps}\n")
+    log(f"  two-floe deck at h = {h:g} m, push shortened to {fraction:g} of its distance; "
+        f"timed: its last {steps} steps")
+    out_log, wall = runner.run_deck(head + timed, workdir, nranks=1, nice=nice, timeout=1800)
+    found = _DECK_STEP.search(out_log)
+    runs = [r for r in logparse.run_summaries(out_log) if "sections" in r]
+    if not runs or not found:
+        raise ValueError(f"the two-floe run at h = {h:g} m printed no timed run or step line")
+    run = runs[-1]
+    dt, short = float(found.group(1)), int(found.group(2))
+    full = full_push_steps(p, h, dt)
+    sps = run["loop_time_s"] / run["steps"]
+    return {"h": h, "dt": dt, "atoms": run["atoms"], "measured_steps": run["steps"],
+            "shortened_push_steps": max(short, steps + 1), "push_steps": full,
+            "loop_time_s": run["loop_time_s"], "cpu_use_percent": run.get("cpu_use_percent"),
+            "seconds_per_step": sps, "core_hours": full * sps / 3600,
+            "shares_percent": {k: v["total_percent"] for k, v in run["sections"].items()}}
 
 
 def two_floe(decks: Path, workdir: Path, steps, fraction, nice, log):
+    """The two-floe sweep's core-hours: the deck run at every thickness of the sweep driver
+    (atoms and time step change with h), each for a short push whose last steps are timed."""
     deck = decks / DECK_NAME / f"in.{DECK_NAME}"
     if not deck.exists():
         return {"status": "missing",
@@ -130,77 +157,27 @@ def two_floe(decks: Path, workdir: Path, steps, fraction, nice, log):
     if set(p) != set(_KEYS):
         return {"status": "unreadable",
                 "note": f"the deck's defaults of {sorted(set(_KEYS) - set(p))} could not be read"}
-    full_steps, dt = push_steps(p)
-    short_steps = max(steps + 1, round(fraction * full_steps))
-    dpush_short = p["dpush"] * short_steps / full_steps
-    split = re.compile(r"^run\s+\$\{npush\}\s*$", flags=re.M)
-    window = "the whole shortened push"
-    if len(split.findall(text)) == 1:
-        text = split.sub(f"run $(v_npush-{steps}) post no\nrun {steps}", text)
-        window = (f"its last {steps} steps, ending {100 * short_steps / full_steps:.0f} % into "
-                  "the push")
-    # run the deck in its own directory, with its outputs there; one record row per window
-    workdir.mkdir(parents=True, exist_ok=True)
-    head = (f"variable dpush index {dpush_short:.10g}\nvariable prefix index {workdir}/\n"
-            f"variable nout index {steps}\n")
-    log(f"  two-floe deck at its defaults, push shortened to {short_steps} steps "
-        f"(dpush {dpush_short:.3g}); timed: {window}")
-    out_log, wall = runner.run_deck(head + text, workdir, nranks=1, nice=nice, timeout=1800)
-    runs = [r for r in logparse.run_summaries(out_log) if "sections" in r]
-    if not runs:
-        return {"status": "failed", "note": "the two-floe run printed no timed run"}
-    run = runs[-1]
-    s_per_step = run["loop_time_s"] / run["steps"]
-    res = {"status": "measured", "deck": f"input_decks/{DECK_NAME}/in.{DECK_NAME}",
-           "window": window, "shortened_push_steps": short_steps,
-           "defaults": p, "dt": dt, "push_steps_per_thickness": full_steps,
-           "measured_steps": run["steps"], "atoms": run["atoms"],
-           "loop_time_s": run["loop_time_s"], "cpu_use_percent": run.get("cpu_use_percent"),
-           "seconds_per_step": s_per_step, "shares_percent":
-               {k: v["total_percent"] for k, v in run["sections"].items()}}
     th = sweep_thicknesses()
-    res["thickness_source"] = th["source"]
-    # with nlayers and Lratio fixed, atoms and steps do not depend on h, so one rate serves all
-    if th["full"] is None:
-        th["full"] = [p["h"]]
-    per_run_h = full_steps * s_per_step / 3600
-    cpu = run.get("cpu_use_percent")
-    cpu_total = per_run_h * len(th["full"]) * cpu / 100 if cpu else None
-    res["sweep"] = {"thicknesses": th["full"], "runs": len(th["full"]),
-                    "core_hours_per_thickness": per_run_h,
-                    "core_hours_total": per_run_h * len(th["full"]),
-                    "core_hours_total_cpu_normalised": cpu_total}
-    lines = [
-        f"- measured: {run['atoms']} particles, {run['steps']} steps ({window}) in "
-        f"{run['loop_time_s']:.3g} s on 1 rank (CPU use {run.get('cpu_use_percent')} %): "
-        f"{s_per_step * 1e3:.3g} ms per step, {run['atoms'] * run['steps'] / run['loop_time_s'] / 1e6:.3g} M "
-        f"atom-steps/s; shares " + ", ".join(f"{k} {v['total_percent']:.0f} %"
-                                             for k, v in run["sections"].items()
-                                             if v["total_percent"] and v["total_percent"] >= 1),
-        f"- the deck's push at its defaults (h = {p['h']:g} m, {p['nlayers']:g} layers, floes "
-        f"{p['Lratio']:g} h long, pushed {p['dpush']:g} h at {p['vpush']:g} m/s, dt = {dt:.3g} s) "
-        f"is {full_steps} steps for every h (dt scales with h like the push distance)",
-        f"- the sweep over h = {', '.join(f'{h:g}' for h in th['full'])} m "
-        f"({len(th['full'])} runs; {th['source']}): {per_run_h * 3600 / 60:.3g} min per thickness, "
-        f"{res['sweep']['core_hours_total']:.3g} core-hours in all (1 rank each, the runs "
-        f"side by side)" + (f"; scaled by the CPU share the measured run got ({cpu:g} %), "
-                            f"{cpu_total:.3g} core-hours on an idle machine" if cpu_total else ""),
-    ]
-    if th["demo"]:
-        dp = dict(p, **{k: float(v) for k, v in th["demo_params"].items() if k in p})
-        demo_steps, _ = push_steps(dp)
-        nl, lr = dp["nlayers"], dp["Lratio"]
-        atoms_demo = int(2 * nl * round(lr * nl))
-        # cost per atom-step taken from the measured run
-        cps = run["loop_time_s"] / (run["steps"] * run["atoms"])
-        demo_h = demo_steps * atoms_demo * cps / 3600
-        res["demo"] = {"thicknesses": th["demo"], "steps_per_thickness": demo_steps,
-                       "atoms": atoms_demo, "core_hours_total": demo_h * len(th["demo"])}
-        lines.append(f"- `make demo` size ({nl:g} layers, {lr:g} h floes, {dp['dpush']:g} h push, "
-                     f"{atoms_demo} particles, {demo_steps} steps per h, "
-                     f"{len(th['demo'])} thicknesses): about {demo_h * len(th['demo']) * 60:.3g} "
-                     f"core-minutes, scaled by atom-steps from the measured rate")
-    res["summary"] = (f"{res['sweep']['core_hours_total']:.3g} core-hours for the full thickness "
-                      f"sweep, extrapolated from a measured step rate")
+    hs = th["full"] or [p["h"]]
+    per_h = [_two_floe_at(text, p, h, workdir / f"h{h:g}", steps, fraction, nice, log) for h in hs]
+    first = per_h[0]
+    total = sum(r["core_hours"] for r in per_h)
+    res = {"status": "measured", "deck": f"input_decks/{DECK_NAME}/in.{DECK_NAME}",
+           "defaults": p, "thickness_source": th["source"], "per_thickness": per_h,
+           "measured_steps": first["measured_steps"],
+           "shortened_push_steps": first["shortened_push_steps"],
+           "push_steps_per_thickness": first["push_steps"],
+           "sweep": {"thicknesses": hs, "runs": len(hs), "core_hours_total": total}}
+    lines = [f"- the deck at its defaults ({p['nlayers']:g} rows, floes {p['Lell']:g} flexural "
+             f"lengths long, pushed {p['dpush']:g} h at {p['vpush']:g} m/s after a {p['tramp']:g} s "
+             "ramp), run at each thickness of the sweep for a shortened push (no ramp), its last "
+             f"{steps} steps timed on 1 rank:"]
+    for r in per_h:
+        lines.append(f"  - h = {r['h']:g} m: {r['atoms']} particles, dt {r['dt']:.3g} s, "
+                     f"{r['seconds_per_step'] * 1e3:.3g} ms per step (CPU use "
+                     f"{r['cpu_use_percent']} %); the full push is {r['push_steps']} steps, "
+                     f"{r['core_hours'] * 60:.3g} core-minutes")
+    res["summary"] = (f"{total:.3g} core-hours for the thickness sweep at the deck's default "
+                      "resolution, extrapolated from measured step rates")
     res["lines"] = lines
     return res
