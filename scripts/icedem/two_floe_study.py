@@ -40,7 +40,7 @@ STUDY = {"dpush": 0.15, "nframes": 40, "nout": 50}
 #: the floating-beam test: one floe 6 flexural lengths long, h = 2 m, centre deflection 0.02 h
 BEAM = {"load": "beam", "Lell": 6.0, "h": 2.0, "tsettle": 3.0}
 #: the convergence checks, at one thickness and resolution
-CHECK_H, CHECK_N = 1.0, 6
+CHECK_H, CHECK_N = 1.0, 4
 CHECKS = {"dt/2": {"dtfactor": 0.25}, "speed/2": {"vpush": 0.05}, "length x2": {"Lell": 6.0}}
 #: stated before the runs: the largest relative change of the peak force each check allows
 TOLERANCE = {"resolution": 0.05, "dt/2": 0.05, "speed/2": 0.05, "length x2": 0.05}
@@ -98,6 +98,13 @@ def grid():
     return [(h, n) for n in RESOLUTIONS for h in THICKNESSES if n < max(RESOLUTIONS) or h in FINEST_AT]
 
 
+def run_order():
+    """The grid in the order it is run, so that a study cut short is still of use: the
+    coarsest resolution at every h, then its convergence checks, then the finer ones, each
+    cheapest (thickest) first."""
+    return sorted(grid(), key=lambda c: (c[1], -c[0]))
+
+
 def case_dir(out: Path, h: float, n: int, tag: str = "") -> Path:
     return Path(out) / f"n{n}" / f"h{h:g}{tag}"
 
@@ -153,9 +160,11 @@ def measured_D(out: Path) -> dict:
 
 
 def cmd_runs(out: Path, log=print):
-    for h, n in grid():
+    for h, n in run_order():
         log(f"h = {h:g} m, {n} rows")
         run_case(dict(STUDY, h=h, nlayers=n), case_dir(out, h, n), log)
+        if n == CHECK_N and h == min(THICKNESSES):
+            cmd_checks(out, log)
 
 
 def cmd_checks(out: Path, log=print):
