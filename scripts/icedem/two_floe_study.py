@@ -199,6 +199,7 @@ def study_rows(out: Path) -> list:
         if not f.exists():
             continue
         r = json.loads(f.read_text())
+        r["nlayers"] = int(r["nlayers"])
         D = ratio[n] * two_floe.plate_stiffness(p["E"], p["nu"], h)
         r.update(D=D, ell=two_floe.flexural_length(D, p["rho_w"], p["g"]), **closed_forms(h, D, p))
         r["Lf_over_ell"] = r["Lf"] / r["ell"]
@@ -251,6 +252,7 @@ def cmd_report(out: Path, log=print) -> dict:
                             and all(x["holds"] for x in doc["resolution"] + doc["checks"]))
     (out / "fits.json").write_text(json.dumps(doc, indent=2) + "\n")
     plot_strength(rows, fits, out / "strength_resolution.png")
+    (out / "table.md").write_text(markdown(rows, doc))
     for n, f in fits.items():
         log(f"{n} rows: F = {f['prefactor'] / 1e3:.4g} kN/m (h/1 m)^b, b = {f['exponent']:.3f} "
             f"[{f['exponent_lo']:.3f}, {f['exponent_hi']:.3f}] (95 %)")
@@ -258,6 +260,37 @@ def cmd_report(out: Path, log=print) -> dict:
         log(f"  {x.get('check', 'resolution h = %g m' % x.get('h', 0))}: change {100 * x['change']:+.1f} %"
             f" ({'holds' if x['holds'] else 'fails'})")
     return doc
+
+
+def markdown(rows, doc) -> str:
+    """The cost, result, fit and check tables of the README, from the study's own numbers."""
+    lines = ["| h (m) | rows | particles | steps | CPU (s) | wall (s) |", "|---|---|---|---|---|---|"]
+    for r in sorted(rows, key=lambda r: (r["nlayers"], r["h"])):
+        lines.append(f"| {r['h']:g} | {r['nlayers']} | {r['natoms']} | {int(r['steps'])} | "
+                     f"{r['cpu_s']:.0f} | {r['wall_s']:.0f} |")
+    lines += ["", "| h (m) | rows | F_peak (kN/m) | F_first / σ_t h | F_peak / 2√(ρ_w g D) | "
+              "L / ℓ | first bonds: distance from contact (m), height / h | largest overlap (r) "
+              "| mechanism |", "|---|---|---|---|---|---|---|---|---|"]
+    for r in sorted(rows, key=lambda r: (r["h"], r["nlayers"])):
+        where = ("–" if r.get("break_x_m") is None else
+                 f"{r['break_x_m']:.2g}, {r['break_y_h']:+.2f}")
+        lines.append(f"| {r['h']:g} | {r['nlayers']} | {r['F_peak'] / 1e3:.4g} | "
+                     f"{r['F_first'] / r['F_flex_centric']:.3g} | {r['F_peak'] / r['F_buckle']:.3g} | "
+                     f"{r['Lf_over_ell']:.3g} | {where} | {r['overlap_max_r']:.3g} | {r['mechanism']} |")
+    lines += ["", "| rows | thicknesses | exponent b [95 %] | prefactor A (kN/m at h = 1 m) [95 %] |",
+              "|---|---|---|---|"]
+    for n, f in doc["fits"].items():
+        lines.append(f"| {n} | {f['n']} | {f['exponent']:.3f} [{f['exponent_lo']:.3f}, "
+                     f"{f['exponent_hi']:.3f}] | {f['prefactor'] / 1e3:.4g} [{f['prefactor_lo'] / 1e3:.4g}, "
+                     f"{f['prefactor_hi'] / 1e3:.4g}] |")
+    lines += ["", "| check | peak-force change | tolerance | holds |", "|---|---|---|---|"]
+    for x in doc["resolution"]:
+        lines.append(f"| h = {x['h']:g} m, {x['coarse']} → {x['fine']} rows | {100 * x['change']:+.1f} % | "
+                     f"{100 * TOLERANCE['resolution']:.0f} % | {'yes' if x['holds'] else 'no'} |")
+    for x in doc["checks"]:
+        lines.append(f"| h = {CHECK_H:g} m, {CHECK_N} rows, {x['check']} | {100 * x['change']:+.1f} % | "
+                     f"{100 * x['tolerance']:.0f} % | {'yes' if x['holds'] else 'no'} |")
+    return "\n".join(lines) + "\n"
 
 
 def plot_strength(rows, fits, path):
