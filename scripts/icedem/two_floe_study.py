@@ -159,8 +159,10 @@ def measured_D(out: Path) -> dict:
         return {int(r["nlayers"]): float(r["D_ratio"]) for r in csv.DictReader(fh)}
 
 
-def cmd_runs(out: Path, log=print):
+def cmd_runs(out: Path, log=print, rows=None):
     for h, n in run_order():
+        if rows and n not in rows:
+            continue
         log(f"h = {h:g} m, {n} rows")
         run_case(dict(STUDY, h=h, nlayers=n), case_dir(out, h, n), log)
         if n == CHECK_N and h == min(THICKNESSES):
@@ -331,11 +333,16 @@ def main(argv=None) -> int:
                                      description=__doc__.split("\n\n")[0])
     parser.add_argument("command", choices=["beam", "runs", "checks", "report"])
     parser.add_argument("--out", default="demo_output/two_floe_study", help="output directory")
+    parser.add_argument("--rows", type=int, nargs="+",
+                        help="runs: only these resolutions (rows through the thickness)")
     args = parser.parse_args(argv)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     log = lambda m: print(m, flush=True)  # noqa: E731
-    {"beam": cmd_beam, "runs": cmd_runs, "checks": cmd_checks, "report": cmd_report}[args.command](out, log)
+    if args.command == "runs":
+        cmd_runs(out, log, args.rows)
+    else:
+        {"beam": cmd_beam, "checks": cmd_checks, "report": cmd_report}[args.command](out, log)
     return 0
 
 
