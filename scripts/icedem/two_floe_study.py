@@ -7,9 +7,15 @@ input_decks/two_floe_2d, "Resolution study", gives the commands that made result
               lattice's measured bending stiffness D (and mass per metre), ``beam.csv``;
 * ``runs``    the push at every thickness and resolution of the study grid, one run at a time
               under ``nice``; a run whose ``result.json`` exists is kept (rerun to resume);
-* ``checks``  the convergence checks at one thickness: dt/2, push speed/2, floes twice as long;
+* ``cost``    one short timed push per resolution at h = 0.5, 1.5 and 3 m: the CPU seconds of
+              each study run, extrapolated from its measured step rate (``cost.csv``, ``cost.md``);
+* ``checks``  the convergence checks at one thickness: dt/2, dt/4, push speed/2, floes twice as
+              long;
 * ``report``  the table (``study.csv``), the per-resolution power-law fits with 95 % intervals
-              (``fits.json``), the tolerance verdicts and the figures, from the runs in DIR.
+              (``fits.json``), the tolerance verdicts and the figures, from the runs in DIR; and
+              the accuracy table (``accuracy.csv``): the error of the peak force and of the
+              force-displacement curve (L2) against the finest run, at dt, dt/2, dt/4 and at
+              4, 6 and 8 rows, beside each run's wall time.
 
 The tolerances are fixed here, before any run (:data:`TOLERANCE`).
 """
@@ -39,11 +45,19 @@ FINEST_AT = [0.5, 1.5, 3.0]
 STUDY = {"dpush": 0.15, "nframes": 40, "nout": 50}
 #: the floating-beam test: one floe 6 flexural lengths long, h = 2 m, centre deflection 0.02 h
 BEAM = {"load": "beam", "Lell": 6.0, "h": 2.0, "tsettle": 3.0}
-#: the convergence checks, at one thickness and resolution
-CHECK_H, CHECK_N = 1.0, 4
-CHECKS = {"dt/2": {"dtfactor": 0.25}, "speed/2": {"vpush": 0.05}, "length x2": {"Lell": 6.0}}
+#: the convergence checks, at one thickness and resolution (h = 1.5 m is also run at 8 rows, so
+#: its resolution series is the accuracy study's too)
+CHECK_H, CHECK_N = 1.5, 4
+CHECKS = {"dt/2": {"dtfactor": 0.25}, "dt/4": {"dtfactor": 0.125}, "speed/2": {"vpush": 0.05},
+          "length x2": {"Lell": 6.0}}
 #: stated before the runs: the largest relative change of the peak force each check allows
-TOLERANCE = {"resolution": 0.05, "dt/2": 0.05, "speed/2": 0.05, "length x2": 0.05}
+TOLERANCE = {"resolution": 0.05, "dt/2": 0.05, "dt/4": 0.05, "speed/2": 0.05, "length x2": 0.05}
+#: the cost probe: thicknesses, and the push of each timed run (no ramp, 2e-3 h: a few hundred
+#: to a few thousand steps)
+COST_AT = [0.5, 1.5, 3.0]
+COST_PROBE = {"dpush": 2e-3, "tramp": 0.0, "nout": 100}
+#: the force-displacement curve kept in each result.json, on this many points of disp/h
+CURVE_POINTS = 121
 NICE = 10
 
 
@@ -67,6 +81,7 @@ def run_case(params: dict, wd: Path, log=print) -> dict:
         res.update(recmod.analyse(rec))
         res["overlap_max_r"] = float(rec["overlap_max_r"].max())
         res.update(first_break(wd, res))
+        res.update(curve(rec, res["h"], p["dpush"]))
     else:
         res.update(two_floe.beam_stiffness(wd, p["rho_w"], p["g"]))
     done.write_text(json.dumps(res, indent=2) + "\n")
@@ -91,6 +106,14 @@ def first_break(wd: Path, res: dict) -> dict:
                     "break_y_h": float((np.mean(y) - mid) / res["h"]),
                     "break_step": int(f["step"]), "break_nparticles": int(hit.sum())}
     return {"break_x_m": None, "break_y_h": None, "break_step": None, "break_nparticles": 0}
+
+
+def curve(rec: dict, h: float, dpush: float) -> dict:
+    """The pusher force on CURVE_POINTS even points of disp/h over the push (linear
+    interpolation of record.dat), kept so the accuracy table is recomputed from result.json."""
+    x = np.linspace(0.0, dpush, CURVE_POINTS)
+    f = np.interp(x, rec["disp_m"] / h, rec["Fpush_N_per_m"])
+    return {"curve_d_over_h": [float(v) for v in x], "curve_F": [float(v) for v in f]}
 
 
 def grid():
@@ -177,6 +200,55 @@ def cmd_checks(out: Path, log=print):
         run_case(dict(STUDY, h=CHECK_H, nlayers=CHECK_N, **change), case_dir(out, CHECK_H, CHECK_N, tag), log)
 
 
+_STEP_LINE = r"two_floe_2d: critical step .* dt ([-+.0-9eE]+) s, (\d+) steps"
+
+
+def study_steps(h: float, dt: float, params: dict = STUDY) -> int:
+    """The deck's npush for the study's push at thickness h and step dt."""
+    p = two_floe.check_params(params)
+    return round((p["dpush"] * h / p["vpush"] + 0.5 * p["tramp"]) / dt)
+
+
+def cmd_cost(out: Path, log=print) -> list:
+    """One short push per resolution at each COST_AT thickness (COST_PROBE: no ramp, 2e-3 h);
+    the push's LAMMPS loop time per step (bench.logparse), times the study run's step count,
+    is that run's estimated cost. The rate is that of the first contact, before any bond has
+    broken; the study's own runs record their real CPU and wall time (table.md)."""
+    import re
+
+    from icedem.bench import logparse
+
+    rows = []
+    for n in RESOLUTIONS:
+        for h in COST_AT:
+            wd = Path(out) / "cost" / f"n{n}" / f"h{h:g}"
+            p = {k: v for k, v in two_floe.check_params(dict(COST_PROBE, h=h, nlayers=n)).items()
+                 if k != "prefix"}
+            res = deck.run(two_floe.DECK, wd, p, nice=NICE)
+            push = logparse.run_summaries(res.log)[-1]
+            dt = float(re.search(_STEP_LINE, res.log).group(1))
+            sps = push["loop_time_s"] / push["steps"]
+            cpu = push.get("cpu_use_percent") or 100.0
+            steps = study_steps(h, dt)
+            row = {"h": h, "nlayers": n, "natoms": push["atoms"], "dt": dt,
+                   "probe_steps": push["steps"], "probe_loop_s": push["loop_time_s"],
+                   "probe_cpu_percent": cpu, "study_steps": steps,
+                   "est_wall_s": steps * sps, "est_cpu_s": steps * sps * cpu / 100.0}
+            rows.append(row)
+            log(f"  h = {h:g} m, {n} rows: {push['atoms']} particles, {steps} steps, "
+                f"~{row['est_cpu_s']:.0f} s CPU")
+    keys = list(rows[0])
+    write_csv(Path(out) / "cost.csv", rows, keys)
+    lines = ["| h (m) | rows | particles | dt (s) | study steps | est. CPU (s) | est. wall (s) "
+             "| probe CPU use (%) |", "|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        lines.append(f"| {r['h']:g} | {r['nlayers']} | {r['natoms']} | {r['dt']:.3g} | "
+                     f"{r['study_steps']} | {r['est_cpu_s']:.0f} | {r['est_wall_s']:.0f} | "
+                     f"{r['probe_cpu_percent']:.0f} |")
+    (Path(out) / "cost.md").write_text("\n".join(lines) + "\n")
+    return rows
+
+
 def write_csv(path: Path, rows, keys):
     with open(path, "w", newline="") as fh:
         w = csv.writer(fh)
@@ -226,6 +298,78 @@ def checks_table(out: Path) -> list:
     return rows
 
 
+def _result(out: Path, h: float, n: int, tag: str = ""):
+    f = case_dir(out, h, n, tag) / "result.json"
+    return json.loads(f.read_text()) if f.exists() else None
+
+
+def accuracy_rows(out: Path) -> list:
+    """Error against the finest run, at CHECK_H: the time-step series at CHECK_N rows (dt,
+    dt/2, dt/4; reference dt/4) and the resolution series at the deck's dt (4, 6, 8 rows;
+    reference the finest run). Errors of the peak force, and of the force-displacement curve
+    in the L2 norm relative to the reference curve's, on the result.json curves."""
+    series = [("time step", [(f"dt ({CHECK_N} rows)", CHECK_N, ""),
+                             (f"dt/2 ({CHECK_N} rows)", CHECK_N, "_dt2"),
+                             (f"dt/4 ({CHECK_N} rows)", CHECK_N, "_dt4")]),
+              ("resolution", [(f"{n} rows (dt)", n, "") for n in RESOLUTIONS])]
+    rows = []
+    for name, cases in series:
+        found = [(label, n, r) for label, n, tag in cases
+                 if (r := _result(out, CHECK_H, n, tag)) is not None and "curve_F" in r]
+        if len(found) < 2:
+            continue
+        ref_label, _, ref = found[-1]
+        fr = np.asarray(ref["curve_F"])
+        for label, n, r in found:
+            f = np.asarray(r["curve_F"])
+            rows.append({"series": name, "setting": label, "h": CHECK_H, "nlayers": n,
+                         "dt": r["dt"], "steps": int(r["steps"]), "wall_s": r["wall_s"],
+                         "cpu_s": r["cpu_s"], "F_peak": r["F_peak"], "reference": ref_label,
+                         "err_peak": abs(r["F_peak"] / ref["F_peak"] - 1.0),
+                         "err_L2": float(np.sqrt(np.mean((f - fr) ** 2) / np.mean(fr ** 2)))})
+    return rows
+
+
+ACCURACY_KEYS = ["series", "setting", "h", "nlayers", "dt", "steps", "wall_s", "cpu_s", "F_peak",
+                 "reference", "err_peak", "err_L2"]
+
+
+def accuracy_markdown(rows) -> str:
+    lines = [f"| series (h = {CHECK_H:g} m) | setting | wall (s) | CPU (s) | F_peak (kN/m) | "
+             "peak error | L2 error of F(d) | reference |", "|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        lines.append(f"| {r['series']} | {r['setting']} | {r['wall_s']:.0f} | {r['cpu_s']:.0f} | "
+                     f"{r['F_peak'] / 1e3:.4g} | {100 * r['err_peak']:.2g} % | "
+                     f"{100 * r['err_L2']:.2g} % | {r['reference']} |")
+    return "\n".join(lines) + "\n"
+
+
+def plot_accuracy(rows, path):
+    from icedem.plotting import pyplot, save_figure
+
+    plt = pyplot()
+    fig, ax = plt.subplots(figsize=(6.0, 4.2))
+    for name, marker in (("time step", "o"), ("resolution", "s")):
+        at = [r for r in rows if r["series"] == name and r["setting"] != r["reference"]]
+        for key, fill in (("err_peak", "none"), ("err_L2", None)):
+            pts = [(r["wall_s"], r[key], r["setting"]) for r in at if r[key] > 0]
+            if not pts:
+                continue
+            ax.plot([p[0] for p in pts], [p[1] for p in pts], marker, mfc=fill,
+                    label=f"{name}: {'peak force' if key == 'err_peak' else 'L2 of F(d)'}")
+            for x, y, label in pts:
+                ax.annotate(label, (x, y), fontsize=6, xytext=(3, 3), textcoords="offset points")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("wall time of the run (s, loaded 2-core machine)")
+    ax.set_ylabel("relative error against the finest run")
+    ax.set_title(f"Two-floe push at h = {CHECK_H:g} m: error against run time")
+    ax.legend(fontsize=7)
+    ax.grid(alpha=0.3, which="both")
+    save_figure(fig, path, dpi=130)
+    return path
+
+
 def resolution_table(rows) -> list:
     """Peak-force change between the two finest resolutions run at each h."""
     out = []
@@ -255,6 +399,11 @@ def cmd_report(out: Path, log=print) -> dict:
     (out / "fits.json").write_text(json.dumps(doc, indent=2) + "\n")
     plot_strength(rows, fits, out / "strength_resolution.png")
     (out / "table.md").write_text(markdown(rows, doc))
+    acc = accuracy_rows(out)
+    if acc:
+        write_csv(out / "accuracy.csv", acc, ACCURACY_KEYS)
+        (out / "accuracy.md").write_text(accuracy_markdown(acc))
+        plot_accuracy(acc, out / "accuracy.png")
     for n, f in fits.items():
         log(f"{n} rows: F = {f['prefactor'] / 1e3:.4g} kN/m (h/1 m)^b, b = {f['exponent']:.3f} "
             f"[{f['exponent_lo']:.3f}, {f['exponent_hi']:.3f}] (95 %)")
@@ -331,7 +480,7 @@ def plot_strength(rows, fits, path):
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(prog="python -m icedem.two_floe_study",
                                      description=__doc__.split("\n\n")[0])
-    parser.add_argument("command", choices=["beam", "runs", "checks", "report"])
+    parser.add_argument("command", choices=["beam", "cost", "runs", "checks", "report"])
     parser.add_argument("--out", default="demo_output/two_floe_study", help="output directory")
     parser.add_argument("--rows", type=int, nargs="+",
                         help="runs: only these resolutions (rows through the thickness)")
@@ -342,7 +491,7 @@ def main(argv=None) -> int:
     if args.command == "runs":
         cmd_runs(out, log, args.rows)
     else:
-        {"beam": cmd_beam, "checks": cmd_checks, "report": cmd_report}[args.command](out, log)
+        {"beam": cmd_beam, "cost": cmd_cost, "checks": cmd_checks, "report": cmd_report}[args.command](out, log)
     return 0
 
 

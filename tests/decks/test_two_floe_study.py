@@ -66,3 +66,33 @@ def test_every_committed_run_stays_below_the_overlap_bound_and_is_long_enough(co
         D = float(r["D"])
         assert float(r["F_buckle"]) == pytest.approx(2 * math.sqrt(1025 * 9.81 * D), rel=1e-9)
         assert float(r["ell"]) == pytest.approx(two_floe.flexural_length(D, 1025, 9.81), rel=1e-9)
+
+
+def test_accuracy_table_recomputed_from_the_committed_curves():
+    """accuracy.csv: each run's peak-force error and the L2 error of its force-displacement
+    curve against the series' finest run, recomputed from the curves kept in result.json;
+    the reference's own errors are zero, and each row carries its run's wall time."""
+    path = STUDY / "accuracy.csv"
+    if not path.exists():
+        pytest.skip("no accuracy.csv committed yet (two_floe_study report writes it)")
+    with open(path) as fh:
+        rows = list(csv.DictReader(fh))
+    tags = {"dt": "", "dt/2": "_dt2", "dt/4": "_dt4"}
+    assert {r["series"] for r in rows} <= {"time step", "resolution"}
+    for r in rows:
+        n = int(r["nlayers"])
+        tag = tags[r["setting"].split()[0]] if r["series"] == "time step" else ""
+        ref = r["reference"]
+        ref_n = int(ref.split()[1].strip("(")) if r["series"] == "time step" else int(ref.split()[0])
+        ref_tag = tags[ref.split()[0]] if r["series"] == "time step" else ""
+        run = json.loads((two_floe_study.case_dir(STUDY, float(r["h"]), n, tag) / "result.json").read_text())
+        refrun = json.loads((two_floe_study.case_dir(STUDY, float(r["h"]), ref_n, ref_tag)
+                             / "result.json").read_text())
+        f, fr = np.asarray(run["curve_F"]), np.asarray(refrun["curve_F"])
+        assert float(r["err_L2"]) == pytest.approx(math.sqrt(np.mean((f - fr) ** 2) / np.mean(fr ** 2)),
+                                                   rel=1e-9, abs=1e-15)
+        assert float(r["err_peak"]) == pytest.approx(abs(run["F_peak"] / refrun["F_peak"] - 1),
+                                                     rel=1e-9, abs=1e-15)
+        assert float(r["wall_s"]) == pytest.approx(run["wall_s"]) and float(r["wall_s"]) > 0
+        if r["setting"] == ref:
+            assert float(r["err_L2"]) == 0.0 and float(r["err_peak"]) == 0.0

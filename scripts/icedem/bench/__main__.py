@@ -53,7 +53,8 @@ def parse_args(argv=None):
                     help="timed steps of the two-floe deck for the time-to-solution estimate "
                          "(steps, default 2000)")
     ap.add_argument("--floe-fraction", type=float, default=0.15,
-                    help="how far into the deck's push the timed steps end (-, fraction; default 0.15)")
+                    help="push of the two-floe run that reads the deck's time step, as a fraction "
+                         "of the full push (-, default 0.15)")
     ap.add_argument("--ridge-steps", type=int, default=100,
                     help="timed steps of each full-size ridge_3d run (steps, default 100)")
     ap.add_argument("--ridge-warmup", type=int, default=50,

@@ -1,10 +1,11 @@
 """Time to solution: the two-floe thickness sweep (input_decks/two_floe_2d) and the 3D ridge.
 
 The two-floe deck runs here at its own default resolution at every thickness of the sweep
-driver (icedem.sweep), with its push shortened to ``fraction`` of the full distance and no ramp
-(``-var dpush``, ``-var tramp 0``), and the last ``steps`` steps of that push are timed (the
-deck's final ``run ${npush}`` is split in two, the first part untimed). The deck prints its own
-time step; the full push is the deck's npush = (dpush h / vpush + tramp/2) / dt steps, and
+driver (icedem.sweep), through the one deck runner (icedem.deck.run) with only ``-var``
+settings: a first run with a push of ``fraction`` of the full distance and no ramp
+(``-var dpush``, ``-var tramp 0``) prints the deck's own time step dt, and a second run pushes
+exactly ``steps`` steps (dpush = steps dt vpush / h), whose LAMMPS loop time is the measured
+rate. The full push is the deck's npush = (dpush h / vpush + tramp/2) / dt steps, and
 core-hours = steps x ranks x (seconds per step) / 3600, summed over the thicknesses.
 """
 
@@ -115,32 +116,34 @@ def sweep_thicknesses():
         return {"full": None, "source": "icedem.sweep not found: the deck's default thickness only"}
 
 
-def _two_floe_at(text, p, h, workdir, steps, fraction, nice, log):
-    """One shortened run of the deck at thickness h: its push cut to ``fraction`` of the
-    full distance and no ramp, the last ``steps`` steps timed; the deck's log gives its time
-    step, particle count and rate."""
-    split = re.compile(r"^run\s+\$\{npush\}\s*$", flags=re.M)
-    if len(split.findall(text)) != 1:
-        raise ValueError("the two-floe deck's final `run ${npush}` could not be found")
-    timed = split.sub(f"run $(v_npush-{steps}) post no\nrun {steps}", text)
-    workdir.mkdir(parents=True, exist_ok=True)
-    head = (f"variable h index {h:g}\nvariable dpush index {fraction * p['dpush']:.10g}\n"
-            f"variable tramp index 0\nvariable prefix index {workdir}/\nvariable nout index {steps}\n")
-    log(f"  two-floe deck at h = {h:g} m, push shortened to {fraction:g} of its distance; "
-        f"timed: its last {steps} steps")
-    out_log, wall = runner.run_deck(head + timed, workdir, nranks=1, nice=nice, timeout=1800)
-    found = _DECK_STEP.search(out_log)
-    runs = [r for r in logparse.run_summaries(out_log) if "sections" in r]
-    if not runs or not found:
-        raise ValueError(f"the two-floe run at h = {h:g} m printed no timed run or step line")
-    run = runs[-1]
-    dt, short = float(found.group(1)), int(found.group(2))
+def _two_floe_at(deck, p, h, workdir, steps, fraction, nice, log):
+    """Two runs of the deck at thickness h (no ramp): one with its push cut to ``fraction`` of
+    the full distance gives the deck's time step; the other pushes exactly ``steps`` steps, the
+    timed ones. The deck's log gives its time step, particle count and rate."""
+    def push(wd, dpush):
+        res = icedem_deck.run(deck, wd, {"h": h, "dpush": f"{dpush:.17g}", "tramp": 0,
+                                         "nout": max(steps, 1)}, nice=nice, timeout=1800)
+        found = _DECK_STEP.search(res.log)
+        runs = [r for r in logparse.run_summaries(res.log) if "sections" in r]
+        if not runs or not found:
+            raise ValueError(f"the two-floe run at h = {h:g} m printed no timed run or step line")
+        return float(found.group(1)), int(found.group(2)), runs[-1]
+
+    log(f"  two-floe deck at h = {h:g} m, push shortened to {fraction:g} of its distance "
+        f"(its time step), then {steps} timed steps")
+    dt, short, _ = push(workdir / "dt", fraction * p["dpush"])
+    dt_timed, nsteps, run = push(workdir / "timed", steps * dt * p["vpush"] / h)
+    if nsteps != steps or run["steps"] != steps or dt_timed != dt:
+        raise ValueError(f"the two-floe run at h = {h:g} m pushed {run['steps']} steps of "
+                         f"{dt_timed:g} s, not {steps} of {dt:g} s")
     full = full_push_steps(p, h, dt)
     sps = run["loop_time_s"] / run["steps"]
     return {"h": h, "dt": dt, "atoms": run["atoms"], "measured_steps": run["steps"],
-            "shortened_push_steps": max(short, steps + 1), "push_steps": full,
+            "shortened_push_steps": short, "push_steps": full,
             "loop_time_s": run["loop_time_s"], "cpu_use_percent": run.get("cpu_use_percent"),
             "seconds_per_step": sps, "core_hours": full * sps / 3600,
+            "core_hours_cpu_normalised": (full * sps / 3600 * run["cpu_use_percent"] / 100
+                                          if run.get("cpu_use_percent") else None),
             "shares_percent": {k: v["total_percent"] for k, v in run["sections"].items()}}
 
 
@@ -152,14 +155,13 @@ def two_floe(decks: Path, workdir: Path, steps, fraction, nice, log):
         return {"status": "missing",
                 "note": f"input_decks/{DECK_NAME}/in.{DECK_NAME} does not exist yet: the thickness "
                         "sweep is not measured"}
-    text = deck.read_text()
     p = {k: v for k, v in icedem_deck.defaults(deck).items() if k in _KEYS}
     if set(p) != set(_KEYS):
         return {"status": "unreadable",
                 "note": f"the deck's defaults of {sorted(set(_KEYS) - set(p))} could not be read"}
     th = sweep_thicknesses()
     hs = th["full"] or [p["h"]]
-    per_h = [_two_floe_at(text, p, h, workdir / f"h{h:g}", steps, fraction, nice, log) for h in hs]
+    per_h = [_two_floe_at(deck, p, h, workdir / f"h{h:g}", steps, fraction, nice, log) for h in hs]
     first = per_h[0]
     total = sum(r["core_hours"] for r in per_h)
     res = {"status": "measured", "deck": f"input_decks/{DECK_NAME}/in.{DECK_NAME}",
@@ -170,13 +172,17 @@ def two_floe(decks: Path, workdir: Path, steps, fraction, nice, log):
            "sweep": {"thicknesses": hs, "runs": len(hs), "core_hours_total": total}}
     lines = [f"- the deck at its defaults ({p['nlayers']:g} rows, floes {p['Lell']:g} flexural "
              f"lengths long, pushed {p['dpush']:g} h at {p['vpush']:g} m/s after a {p['tramp']:g} s "
-             "ramp), run at each thickness of the sweep for a shortened push (no ramp), its last "
-             f"{steps} steps timed on 1 rank:"]
+             "ramp), run at each thickness of the sweep for a push (no ramp) of exactly "
+             f"{steps} steps, timed on 1 rank:"]
     for r in per_h:
         lines.append(f"  - h = {r['h']:g} m: {r['atoms']} particles, dt {r['dt']:.3g} s, "
                      f"{r['seconds_per_step'] * 1e3:.3g} ms per step (CPU use "
                      f"{r['cpu_use_percent']} %); the full push is {r['push_steps']} steps, "
-                     f"{r['core_hours'] * 60:.3g} core-minutes")
+                     f"{r['core_hours'] * 60:.3g} core-minutes"
+                     + (f" ({r['core_hours_cpu_normalised'] * 60:.3g} scaled by the CPU share)"
+                        if r["core_hours_cpu_normalised"] else ""))
+    lines.append("- the timed steps are the first of the push, before any bond has broken; with "
+                 "broken bonds there are more contacts, so these are lower bounds")
     res["summary"] = (f"{total:.3g} core-hours for the thickness sweep at the deck's default "
                       "resolution, extrapolated from measured step rates")
     res["lines"] = lines
