@@ -113,7 +113,7 @@ def plot(workdir, table, path):
         hit = [r for r in table if r["stage"] == name]
         if hit:
             firsts.append(hit[0]["step"])
-            titles.append(f"{name} (step {hit[0]['step']})")
+            titles.append(name)
     summ = two_floe.read_summary(wd / "summary.txt")
     xc = summ["Lf"]
     half = max(6.0 * summ["h"], 0.3 * summ["Lf"])

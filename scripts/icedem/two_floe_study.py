@@ -419,14 +419,15 @@ def markdown(rows, doc) -> str:
     for r in sorted(rows, key=lambda r: (r["nlayers"], r["h"])):
         lines.append(f"| {r['h']:g} | {r['nlayers']} | {r['natoms']} | {int(r['steps'])} | "
                      f"{r['cpu_s']:.0f} | {r['wall_s']:.0f} |")
-    lines += ["", "| h (m) | rows | F_peak (kN/m) | F_first / σ_t h | F_peak / 2√(ρ_w g D) | "
-              "L / ℓ | first bonds: distance from contact (m), height / h | largest overlap (r) "
-              "| mechanism |", "|---|---|---|---|---|---|---|---|---|"]
+    lines += ["", "| h (m) | rows | F_peak (kN/m) | F_first / σ_t h | F_peak / σ_t h | F_peak / σ_p h "
+              "| F_peak / 2√(ρ_w g D) | L / ℓ | first bonds: distance from contact (m), height / h "
+              "| largest overlap (r) | mechanism |", "|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in sorted(rows, key=lambda r: (r["h"], r["nlayers"])):
         where = ("–" if r.get("break_x_m") is None else
                  f"{r['break_x_m']:.2g}, {r['break_y_h']:+.2f}")
         lines.append(f"| {r['h']:g} | {r['nlayers']} | {r['F_peak'] / 1e3:.4g} | "
-                     f"{r['F_first'] / r['F_flex_centric']:.3g} | {r['F_peak'] / r['F_buckle']:.3g} | "
+                     f"{r['F_first'] / r['F_flex_centric']:.3g} | {r['F_peak'] / r['F_flex_centric']:.3g} | "
+                     f"{r['F_peak'] / r['F_crush']:.3g} | {r['F_peak'] / r['F_buckle']:.3g} | "
                      f"{r['Lf_over_ell']:.3g} | {where} | {r['overlap_max_r']:.3g} | {r['mechanism']} |")
     lines += ["", "| rows | thicknesses | exponent b [95 %] | prefactor A (kN/m at h = 1 m) [95 %] |",
               "|---|---|---|---|"]
