@@ -286,15 +286,18 @@ def checks_table(out: Path) -> list:
     base = case_dir(out, CHECK_H, CHECK_N) / "result.json"
     if not base.exists():
         return []
-    f0 = json.loads(base.read_text())["F_peak"]
+    b = json.loads(base.read_text())
+    f0 = b["F_peak"]
     rows = []
     for name in CHECKS:
         f = case_dir(out, CHECK_H, CHECK_N, "_" + name.replace("/", "").replace(" ", "")) / "result.json"
         if f.exists():
-            fp = json.loads(f.read_text())["F_peak"]
+            r = json.loads(f.read_text())
+            fp = r["F_peak"]
             change = fp / f0 - 1.0
             rows.append({"check": name, "F_peak": fp, "F_peak_base": f0, "change": change,
-                         "tolerance": TOLERANCE[name], "holds": abs(change) < TOLERANCE[name]})
+                         "tolerance": TOLERANCE[name], "holds": abs(change) < TOLERANCE[name],
+                         "change_first": r["F_first"] / b["F_first"] - 1.0})
     return rows
 
 
@@ -326,20 +329,22 @@ def accuracy_rows(out: Path) -> list:
                          "dt": r["dt"], "steps": int(r["steps"]), "wall_s": r["wall_s"],
                          "cpu_s": r["cpu_s"], "F_peak": r["F_peak"], "reference": ref_label,
                          "err_peak": abs(r["F_peak"] / ref["F_peak"] - 1.0),
+                         "err_first": abs(r["F_first"] / ref["F_first"] - 1.0),
                          "err_L2": float(np.sqrt(np.mean((f - fr) ** 2) / np.mean(fr ** 2)))})
     return rows
 
 
 ACCURACY_KEYS = ["series", "setting", "h", "nlayers", "dt", "steps", "wall_s", "cpu_s", "F_peak",
-                 "reference", "err_peak", "err_L2"]
+                 "reference", "err_peak", "err_first", "err_L2"]
 
 
 def accuracy_markdown(rows) -> str:
     lines = [f"| series (h = {CHECK_H:g} m) | setting | wall (s) | CPU (s) | F_peak (kN/m) | "
-             "peak error | L2 error of F(d) | reference |", "|---|---|---|---|---|---|---|---|"]
+             "peak error | F_first error | L2 error of F(d) | reference |",
+             "|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         lines.append(f"| {r['series']} | {r['setting']} | {r['wall_s']:.0f} | {r['cpu_s']:.0f} | "
-                     f"{r['F_peak'] / 1e3:.4g} | {100 * r['err_peak']:.2g} % | "
+                     f"{r['F_peak'] / 1e3:.4g} | {100 * r['err_peak']:.2g} % | {100 * r['err_first']:.2g} % | "
                      f"{100 * r['err_L2']:.2g} % | {r['reference']} |")
     return "\n".join(lines) + "\n"
 
@@ -351,12 +356,13 @@ def plot_accuracy(rows, path):
     fig, ax = plt.subplots(figsize=(6.0, 4.2))
     for name, marker in (("time step", "o"), ("resolution", "s")):
         at = [r for r in rows if r["series"] == name and r["setting"] != r["reference"]]
-        for key, fill in (("err_peak", "none"), ("err_L2", None)):
+        for key, fill in (("err_peak", "none"), ("err_first", "none"), ("err_L2", None)):
             pts = [(r["wall_s"], r[key], r["setting"]) for r in at if r[key] > 0]
             if not pts:
                 continue
             ax.plot([p[0] for p in pts], [p[1] for p in pts], marker, mfc=fill,
-                    label=f"{name}: {'peak force' if key == 'err_peak' else 'L2 of F(d)'}")
+                    label=f"{name}: " + {"err_peak": "peak force", "err_first": "force at first break",
+                                         "err_L2": "L2 of F(d)"}[key])
             for x, y, label in pts:
                 ax.annotate(label, (x, y), fontsize=6, xytext=(3, 3), textcoords="offset points")
     ax.set_xscale("log")
@@ -379,7 +385,8 @@ def resolution_table(rows) -> list:
             a, b = at[-2], at[-1]
             change = b["F_peak"] / a["F_peak"] - 1.0
             out.append({"h": h, "coarse": a["nlayers"], "fine": b["nlayers"], "change": change,
-                        "holds": abs(change) < TOLERANCE["resolution"]})
+                        "holds": abs(change) < TOLERANCE["resolution"],
+                        "change_first": b["F_first"] / a["F_first"] - 1.0})
     return out
 
 
@@ -387,13 +394,16 @@ def cmd_report(out: Path, log=print) -> dict:
     out = Path(out)
     rows = study_rows(out)
     write_csv(out / "study.csv", rows, STUDY_KEYS)
-    fits = {}
+    fits, fits_first = {}, {}
     for n in RESOLUTIONS:
         at = [r for r in rows if r["nlayers"] == n]
         if len(at) >= 3:
             fits[str(n)] = power_fit([r["h"] for r in at], [r["F_peak"] for r in at])
-    doc = {"fits": fits, "resolution": resolution_table(rows), "checks": checks_table(out),
-           "tolerance": TOLERANCE}
+            fits_first[str(n)] = power_fit([r["h"] for r in at], [r["F_first"] for r in at])
+    # fits_first (the force at the first broken bond) was added after the runs, as a
+    # description; the verdicts stay those of the peak force, stated before the runs
+    doc = {"fits": fits, "fits_first": fits_first, "resolution": resolution_table(rows),
+           "checks": checks_table(out), "tolerance": TOLERANCE}
     doc["converged"] = bool(doc["resolution"] and doc["checks"]
                             and all(x["holds"] for x in doc["resolution"] + doc["checks"]))
     (out / "fits.json").write_text(json.dumps(doc, indent=2) + "\n")
@@ -429,19 +439,23 @@ def markdown(rows, doc) -> str:
                      f"{r['F_first'] / r['F_flex_centric']:.3g} | {r['F_peak'] / r['F_flex_centric']:.3g} | "
                      f"{r['F_peak'] / r['F_crush']:.3g} | {r['F_peak'] / r['F_buckle']:.3g} | "
                      f"{r['Lf_over_ell']:.3g} | {where} | {r['overlap_max_r']:.3g} | {r['mechanism']} |")
-    lines += ["", "| rows | thicknesses | exponent b [95 %] | prefactor A (kN/m at h = 1 m) [95 %] |",
-              "|---|---|---|---|"]
-    for n, f in doc["fits"].items():
-        lines.append(f"| {n} | {f['n']} | {f['exponent']:.3f} [{f['exponent_lo']:.3f}, "
-                     f"{f['exponent_hi']:.3f}] | {f['prefactor'] / 1e3:.4g} [{f['prefactor_lo'] / 1e3:.4g}, "
-                     f"{f['prefactor_hi'] / 1e3:.4g}] |")
-    lines += ["", "| check | peak-force change | tolerance | holds |", "|---|---|---|---|"]
+    lines += ["", "| force | rows | thicknesses | exponent b [95 %] | prefactor A (kN/m at h = 1 m) [95 %] |",
+              "|---|---|---|---|---|"]
+    for what, key in (("F_peak", "fits"), ("F_first", "fits_first")):
+        for n, f in doc.get(key, {}).items():
+            lines.append(f"| {what} | {n} | {f['n']} | {f['exponent']:.3f} [{f['exponent_lo']:.3f}, "
+                         f"{f['exponent_hi']:.3f}] | {f['prefactor'] / 1e3:.4g} [{f['prefactor_lo'] / 1e3:.4g}, "
+                         f"{f['prefactor_hi'] / 1e3:.4g}] |")
+    lines += ["", "| check | peak-force change | tolerance | holds | F_first change (not a criterion) |",
+              "|---|---|---|---|---|"]
     for x in doc["resolution"]:
         lines.append(f"| h = {x['h']:g} m, {x['coarse']} → {x['fine']} rows | {100 * x['change']:+.1f} % | "
-                     f"{100 * TOLERANCE['resolution']:.0f} % | {'yes' if x['holds'] else 'no'} |")
+                     f"{100 * TOLERANCE['resolution']:.0f} % | {'yes' if x['holds'] else 'no'} | "
+                     f"{100 * x['change_first']:+.1f} % |")
     for x in doc["checks"]:
         lines.append(f"| h = {CHECK_H:g} m, {CHECK_N} rows, {x['check']} | {100 * x['change']:+.1f} % | "
-                     f"{100 * x['tolerance']:.0f} % | {'yes' if x['holds'] else 'no'} |")
+                     f"{100 * x['tolerance']:.0f} % | {'yes' if x['holds'] else 'no'} | "
+                     f"{100 * x['change_first']:+.1f} % |")
     return "\n".join(lines) + "\n"
 
 

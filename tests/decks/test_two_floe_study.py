@@ -72,10 +72,7 @@ def test_accuracy_table_recomputed_from_the_committed_curves():
     """accuracy.csv: each run's peak-force error and the L2 error of its force-displacement
     curve against the series' finest run, recomputed from the curves kept in result.json;
     the reference's own errors are zero, and each row carries its run's wall time."""
-    path = STUDY / "accuracy.csv"
-    if not path.exists():
-        pytest.skip("no accuracy.csv committed yet (two_floe_study report writes it)")
-    with open(path) as fh:
+    with open(STUDY / "accuracy.csv") as fh:
         rows = list(csv.DictReader(fh))
     tags = {"dt": "", "dt/2": "_dt2", "dt/4": "_dt4"}
     assert {r["series"] for r in rows} <= {"time step", "resolution"}
@@ -93,6 +90,12 @@ def test_accuracy_table_recomputed_from_the_committed_curves():
                                                    rel=1e-9, abs=1e-15)
         assert float(r["err_peak"]) == pytest.approx(abs(run["F_peak"] / refrun["F_peak"] - 1),
                                                      rel=1e-9, abs=1e-15)
+        assert float(r["err_first"]) == pytest.approx(abs(run["F_first"] / refrun["F_first"] - 1),
+                                                      rel=1e-9, abs=1e-15)
         assert float(r["wall_s"]) == pytest.approx(run["wall_s"]) and float(r["wall_s"]) > 0
         if r["setting"] == ref:
             assert float(r["err_L2"]) == 0.0 and float(r["err_peak"]) == 0.0
+    # every series has its reference and at least one coarser setting
+    for series in {r["series"] for r in rows}:
+        at = [r for r in rows if r["series"] == series]
+        assert len(at) >= 2 and at[-1]["setting"] == at[-1]["reference"]
