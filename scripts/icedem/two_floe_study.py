@@ -9,6 +9,8 @@ input_decks/two_floe_2d, "Resolution study", gives the commands that made result
               under ``nice``; a run whose ``result.json`` exists is kept (rerun to resume);
 * ``cost``    one short timed push per resolution at h = 0.5, 1.5 and 3 m: the CPU seconds of
               each study run, extrapolated from its measured step rate (``cost.csv``, ``cost.md``);
+* ``cracks``  where the first broken particles of each run lie (from the runs' dumps, which
+              are not committed: it needs the runs made here);
 * ``checks``  the convergence checks at one thickness: dt/2, dt/4, push speed/2, floes twice as
               long;
 * ``report``  the table (``study.csv``), the per-resolution power-law fits with 95 % intervals
@@ -102,10 +104,30 @@ def first_break(wd: Path, res: dict) -> dict:
         hit = f["v_brk"] > 0
         if hit.any():
             x, y = f["xy"][hit, 0], f["xy"][hit, 1]
+            dx, dy = (x - x_contact) / res["h"], (y - mid) / res["h"]
             return {"break_x_m": float(np.mean(np.abs(x - x_contact))),
-                    "break_y_h": float((np.mean(y) - mid) / res["h"]),
-                    "break_step": int(f["step"]), "break_nparticles": int(hit.sum())}
+                    "break_y_h": float(np.mean(dy)),
+                    "break_step": int(f["step"]), "break_nparticles": int(hit.sum()),
+                    "break_extent_h": [float(dx.min()), float(dx.max()), float(dy.min()), float(dy.max())]}
     return {"break_x_m": None, "break_y_h": None, "break_step": None, "break_nparticles": 0}
+
+
+def cmd_cracks(out: Path, log=print) -> list:
+    """Where the first broken particles lie in every run of the grid that still has its dump:
+    their span in x about the contact line and in y about the mid-plane, in h."""
+    rows = []
+    for h, n in grid():
+        wd = case_dir(out, h, n)
+        if not (wd / "dump.lammpstrj").exists():
+            continue
+        res = json.loads((wd / "result.json").read_text())
+        b = first_break(wd, res)
+        if b["break_step"] is not None:
+            x0, x1, y0, y1 = b["break_extent_h"]
+            log(f"h = {h:g} m, {n} rows: {b['break_nparticles']} particles at step {b['break_step']}, "
+                f"x from {x0:+.2f} h to {x1:+.2f} h of the contact line, y from {y0:+.2f} h to {y1:+.2f} h")
+            rows.append(dict(b, h=h, nlayers=n))
+    return rows
 
 
 def curve(rec: dict, h: float, dpush: float) -> dict:
@@ -495,7 +517,7 @@ def plot_strength(rows, fits, path):
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(prog="python -m icedem.two_floe_study",
                                      description=__doc__.split("\n\n")[0])
-    parser.add_argument("command", choices=["beam", "cost", "runs", "checks", "report"])
+    parser.add_argument("command", choices=["beam", "cost", "runs", "checks", "report", "cracks"])
     parser.add_argument("--out", default="demo_output/two_floe_study", help="output directory")
     parser.add_argument("--rows", type=int, nargs="+",
                         help="runs: only these resolutions (rows through the thickness)")
@@ -506,7 +528,8 @@ def main(argv=None) -> int:
     if args.command == "runs":
         cmd_runs(out, log, args.rows)
     else:
-        {"beam": cmd_beam, "cost": cmd_cost, "checks": cmd_checks, "report": cmd_report}[args.command](out, log)
+        {"beam": cmd_beam, "cost": cmd_cost, "checks": cmd_checks, "report": cmd_report,
+         "cracks": cmd_cracks}[args.command](out, log)
     return 0
 
 

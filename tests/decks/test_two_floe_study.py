@@ -25,11 +25,13 @@ def test_fitted_exponents_and_intervals_from_the_committed_table(committed):
     """Least squares of log F on log h, by hand: slope b = Sxy/Sxx, s^2 = SSR/(n - 2),
     se(b) = s/sqrt(Sxx), se(log A) = s sqrt(1/n + mean^2/Sxx), 95 % = t(0.975, n - 2) se."""
     rows, doc = committed
-    assert doc["fits"], "no resolution has three thicknesses"
-    for n, fit in doc["fits"].items():
+    assert doc["fits"] and doc["fits_first"], "no resolution has three thicknesses"
+    fits = [(n, fit, "F_peak") for n, fit in doc["fits"].items()]
+    fits += [(n, fit, "F_first") for n, fit in doc["fits_first"].items()]
+    for n, fit, force in fits:
         at = [r for r in rows if int(r["nlayers"]) == int(n)]
         x = np.log([float(r["h"]) for r in at])
-        y = np.log([float(r["F_peak"]) for r in at])
+        y = np.log([float(r[force]) for r in at])
         m = len(x)
         sxx = np.sum((x - x.mean()) ** 2)
         b = np.sum((x - x.mean()) * (y - y.mean())) / sxx
