@@ -1,0 +1,103 @@
+"""The committed two-floe resolution study (input_decks/two_floe_2d/results/study): its fits,
+intervals, tolerance verdicts and overlaps, recomputed from the committed table."""
+
+import csv
+import json
+import math
+
+import numpy as np
+import pytest
+from scipy import stats
+
+from icedem import env, two_floe, two_floe_study
+
+STUDY = env.ROOT / "input_decks" / "two_floe_2d" / "results" / "study"
+
+
+@pytest.fixture(scope="module")
+def committed():
+    with open(STUDY / "study.csv") as fh:
+        rows = list(csv.DictReader(fh))
+    return rows, json.loads((STUDY / "fits.json").read_text())
+
+
+def test_fitted_exponents_and_intervals_from_the_committed_table(committed):
+    """Least squares of log F on log h, by hand: slope b = Sxy/Sxx, s^2 = SSR/(n - 2),
+    se(b) = s/sqrt(Sxx), se(log A) = s sqrt(1/n + mean^2/Sxx), 95 % = t(0.975, n - 2) se."""
+    rows, doc = committed
+    assert doc["fits"] and doc["fits_first"], "no resolution has three thicknesses"
+    fits = [(n, fit, "F_peak") for n, fit in doc["fits"].items()]
+    fits += [(n, fit, "F_first") for n, fit in doc["fits_first"].items()]
+    for n, fit, force in fits:
+        at = [r for r in rows if int(r["nlayers"]) == int(n)]
+        x = np.log([float(r["h"]) for r in at])
+        y = np.log([float(r[force]) for r in at])
+        m = len(x)
+        sxx = np.sum((x - x.mean()) ** 2)
+        b = np.sum((x - x.mean()) * (y - y.mean())) / sxx
+        loga = y.mean() - b * x.mean()
+        s = math.sqrt(np.sum((y - loga - b * x) ** 2) / (m - 2))
+        t = stats.t.ppf(0.975, m - 2)
+        assert fit["n"] == m
+        assert fit["exponent"] == pytest.approx(b, rel=1e-9)
+        assert fit["exponent_hi"] - fit["exponent"] == pytest.approx(t * s / math.sqrt(sxx), rel=1e-9)
+        assert fit["prefactor"] == pytest.approx(math.exp(loga), rel=1e-9)
+        half = t * s * math.sqrt(1.0 / m + x.mean() ** 2 / sxx)
+        assert fit["prefactor_hi"] == pytest.approx(math.exp(loga + half), rel=1e-9)
+
+
+def test_resolution_verdicts_from_the_committed_table(committed):
+    rows, doc = committed
+    tol = two_floe_study.TOLERANCE["resolution"]
+    assert doc["tolerance"]["resolution"] == tol
+    for v in doc["resolution"]:
+        at = sorted((r for r in rows if float(r["h"]) == v["h"]), key=lambda r: int(r["nlayers"]))
+        change = float(at[-1]["F_peak"]) / float(at[-2]["F_peak"]) - 1.0
+        assert v["change"] == pytest.approx(change, rel=1e-9)
+        assert v["holds"] == (abs(change) < tol)
+    assert doc["converged"] == bool(doc["resolution"] and doc["checks"] and
+                                    all(x["holds"] for x in doc["resolution"] + doc["checks"]))
+
+
+def test_every_committed_run_stays_below_the_overlap_bound_and_is_long_enough(committed):
+    rows, _ = committed
+    for r in rows:
+        assert 0 < float(r["overlap_max_r"]) < float(r["overlap_bound_r"]), r["h"]
+        # floes at least 3 flexural lengths long, with the measured D (to the column rounding)
+        assert float(r["Lf_over_ell"]) > 3.0 * (1 - 0.01), r["h"]
+        D = float(r["D"])
+        assert float(r["F_buckle"]) == pytest.approx(2 * math.sqrt(1025 * 9.81 * D), rel=1e-9)
+        assert float(r["ell"]) == pytest.approx(two_floe.flexural_length(D, 1025, 9.81), rel=1e-9)
+
+
+def test_accuracy_table_recomputed_from_the_committed_curves():
+    """accuracy.csv: each run's peak-force error and the L2 error of its force-displacement
+    curve against the series' finest run, recomputed from the curves kept in result.json;
+    the reference's own errors are zero, and each row carries its run's wall time."""
+    with open(STUDY / "accuracy.csv") as fh:
+        rows = list(csv.DictReader(fh))
+    tags = {"dt": "", "dt/2": "_dt2", "dt/4": "_dt4"}
+    assert {r["series"] for r in rows} <= {"time step", "resolution"}
+    for r in rows:
+        n = int(r["nlayers"])
+        tag = tags[r["setting"].split()[0]] if r["series"] == "time step" else ""
+        ref = r["reference"]
+        ref_n = int(ref.split()[1].strip("(")) if r["series"] == "time step" else int(ref.split()[0])
+        ref_tag = tags[ref.split()[0]] if r["series"] == "time step" else ""
+        run = json.loads((two_floe_study.case_dir(STUDY, float(r["h"]), n, tag) / "result.json").read_text())
+        refrun = json.loads((two_floe_study.case_dir(STUDY, float(r["h"]), ref_n, ref_tag)
+                             / "result.json").read_text())
+        f, fr = np.asarray(run["curve_F"]), np.asarray(refrun["curve_F"])
+        assert float(r["err_L2"]) == pytest.approx(math.sqrt(np.mean((f - fr) ** 2) / np.mean(fr ** 2)),
+                                                   rel=1e-9, abs=1e-15)
+        assert float(r["err_peak"]) == pytest.approx(abs(run["F_peak"] / refrun["F_peak"] - 1),
+                                                     rel=1e-9, abs=1e-15)
+        assert float(r["err_first"]) == pytest.approx(abs(run["F_first"] / refrun["F_first"] - 1),
+                                                      rel=1e-9, abs=1e-15)
+        assert float(r["wall_s"]) == pytest.approx(run["wall_s"]) and float(r["wall_s"]) > 0
+        if r["setting"] == ref:
+            assert float(r["err_L2"]) == 0.0 and float(r["err_peak"]) == 0.0
+    # every series has its reference and at least one coarser setting
+    for series in {r["series"] for r in rows}:
+        at = [r for r in rows if r["series"] == series]
+        assert len(at) >= 2 and at[-1]["setting"] == at[-1]["reference"]
