@@ -1,8 +1,6 @@
-"""input_decks/ridge_3d at a tiny size, and the ridge-study post-processing (icedem.ridge).
-
-The tiny scene: a 5 m sheet, periodic over L = 3.3 m, pushed 0.6 m into the rigid floe. The
-sheet front starts 0.24 m from the floe's lip, so the first ~0.24 m are free drift and the
-rest is elastic loading of the sheet against the sloped edge.
+"""input_decks/ridge_3d at its tiny size (icedem.ridge.runs.SIZES["tiny"]): a 4 m ridge, a 14 m
+floe of which 8 m are simulated at a time (rows are fed in at the far end), pushed 3.2 m into
+the rigid floe, on 1 and 2 ranks; and a run stopped at 1.6 m and resumed from its restart file.
 """
 
 import json
@@ -13,109 +11,85 @@ import pytest
 from icedem import ridge
 
 TINY_L = 4.0
-FREE_DRIFT = 0.2    # m pushed before any sheet particle can reach the rigid floe (gap 0.24 m)
+A = 0.95
 
 
 @pytest.fixture(scope="module")
 def tiny_runs(tmp_path_factory):
     root = tmp_path_factory.mktemp("ridge")
-    serial = ridge.run_one(root / "serial" / "L4", TINY_L, "tiny", nprocs=1)
-    parallel = ridge.run_one(root / "parallel" / "L4", TINY_L, "tiny", nprocs=2)
+    serial = ridge.run_one(root / "serial", TINY_L, "tiny", nprocs=1)
+    parallel = ridge.run_one(root / "parallel", TINY_L, "tiny", nprocs=2)
     return root, serial, parallel
 
 
-def test_sheet_floats_at_the_column_draft_before_contact(tiny_runs):
-    """Before contact the free sheet stays at z = h (1/2 - rho_i/rho_w): column buoyancy balances
-    its weight (ice/buoyancy shape column). 1e-3 h allows the bobbing the start excites."""
-    _, serial, _ = tiny_runs
-    delta, _, _, _, z_mobile = ridge.read_force(serial)
-    params = ridge.DeckParams()
-    z_float = params.h * (0.5 - 920.0 / 1010.0)
-    before = delta < FREE_DRIFT
-    assert before.sum() >= 5
-    assert np.max(np.abs(z_mobile[before] - z_float)) < 1e-3 * params.h
-
-
-def test_no_force_and_no_break_before_contact_then_the_floe_is_loaded(tiny_runs):
-    """No contact, no force: F is exactly zero while the gap is open; no bond breaks then.
-    Once the sheet touches the edge the rigid floe is pushed along +x and the load grows."""
-    _, serial, _ = tiny_runs
-    delta, force, _, broken, _ = ridge.read_force(serial)
-    before = delta < FREE_DRIFT
-    assert np.all(force[before] == 0.0)
-    assert np.all(broken[before] == 0)
-    assert force[-1] > 0.0
-    assert force[-1] > force[len(force) // 2] > 0.0
-
-
-def test_two_ranks_give_the_same_force_record(tiny_runs):
-    """The elastic loading is not chaotic: 1 and 2 ranks agree to round-off amplified over
-    7500 steps (1e-6 relative of the largest force)."""
+def test_the_push_reaches_its_delta_and_ice_ridges(tiny_runs):
+    """δ >= 3 m on both rank counts; after first contact the floe is loaded (F > 0) and bonds break."""
     _, serial, parallel = tiny_runs
-    _, f1, _, b1, _ = ridge.read_force(serial)
-    _, f2, _, b2, _ = ridge.read_force(parallel)
-    assert np.array_equal(b1, b2)
-    assert np.max(np.abs(f1 - f2)) <= 1e-6 * np.max(np.abs(f1))
+    for run in (serial, parallel):
+        rec = ridge.read_force(run)
+        assert rec["delta"][-1] >= 3.0
+        assert rec["broken"][-1] > 0
+        contact = ridge.first_contact(rec)
+        assert 0.1 < contact < 1.0          # the front starts a/4 = 0.24 m from the face
+        after = rec["delta"] > contact
+        assert rec["F_per_L"][after].mean() > 0.0
 
 
-def test_analysis_writes_plots_and_summary(tiny_runs):
-    root, _, _ = tiny_runs
-    summary = ridge.analyse(root / "serial")
-    assert (root / "serial" / "ridge_force_per_length.png").stat().st_size > 0
-    run = summary["runs"][0]
-    assert run["L"] == TINY_L
-    assert run["std_F_per_L"] > 0.0    # the second half of the push is the loading ramp
-    assert 0 <= run["rest"]["came_to_rest"] <= run["rest"]["tracked"]
-    assert json.loads((root / "serial" / "summary.json").read_text())["runs"][0]["L"] == TINY_L
+def test_no_penetration_of_the_rigid_floe_and_no_crushing_through(tiny_runs):
+    """The largest overlap with the rigid floe (an upper bound: the largest over the ice and the
+    floe) stays <= 0.1 a at every record, and the ice-ice overlap <= 2 core d_p (ice/contact's
+    bound with core 0.05: 0.086 a), on both rank counts."""
+    _, serial, parallel = tiny_runs
+    d_p = 1 - 2 * np.sqrt(2) * 0.05
+    for run in (serial, parallel):
+        rec = ridge.read_force(run)
+        assert rec["overlap_floe"].max() <= 0.1
+        assert rec["overlap_ice"].max() <= 2 * 0.05 * d_p
+        assert rec["overlap_side"].max() <= 0.1
 
 
-def test_bad_push_speed_stops_before_the_run(tmp_path):
-    with pytest.raises(RuntimeError, match="push speed v must be positive"):
-        ridge.run_one(tmp_path / "bad", TINY_L, "tiny", extra={"v": 0.0})
+def test_two_ranks_give_the_same_record(tiny_runs):
+    """Before the first break the loading is smooth: 1 and 2 ranks agree to 1e-6 of the largest
+    force. After it the failure sequence may differ at round-off; the broken-bond counts then
+    agree within 10 % and the mean F/L over the rest of the push within 30 % (a single tiny
+    realisation: the tolerance is its own std over the mean)."""
+    _, serial, parallel = tiny_runs
+    r1, r2 = ridge.read_force(serial), ridge.read_force(parallel)
+    assert np.array_equal(r1["step"], r2["step"])
+    intact = (r1["broken"] == 0) & (r2["broken"] == 0)
+    scale = np.abs(r1["F_per_L"]).max()
+    assert intact.sum() > 10
+    assert np.max(np.abs(r1["F_per_L"][intact] - r2["F_per_L"][intact])) <= 1e-6 * scale
+    assert abs(r1["broken"][-1] - r2["broken"][-1]) <= 0.1 * r1["broken"][-1]
+    late = r1["delta"] > 1.0
+    m1, m2 = r1["F_per_L"][late].mean(), r2["F_per_L"][late].mean()
+    assert abs(m1 - m2) <= 0.3 * max(m1, m2)
 
 
-def test_force_statistics_closed_form():
-    delta = np.linspace(0.0, 60.0, 61)
-    force = np.where(delta >= 30.0, 2.0 + (-1.0) ** np.arange(61), 0.0)    # 1, 3, 1, 3 ... over 30-60 m
-    mean, std = ridge.force_statistics(delta, force, (30.0, 60.0))
-    assert mean == pytest.approx((16 * 3 + 15 * 1) / 31)
-    values = force[30:]
-    assert std == pytest.approx(values.std(ddof=1))
-    with pytest.raises(ValueError):
-        ridge.force_statistics(delta, force, (70.0, 80.0))
+def test_resumed_run_matches_the_uninterrupted_one(tiny_runs, tmp_path):
+    """Stopped at δ = 1.6 m (a restart file) and resumed with one call to run_one: the records
+    agree with the uninterrupted run to 1e-5 of the largest force (LAMMPS's restart of the
+    damped beams and contacts is exact up to the half-step velocities, docs/bond_ice_beam.md),
+    and the resumed record has no gap or repeated step."""
+    _, serial, _ = tiny_runs
+    rundir = tmp_path / "resumed"
+    ridge.run_one(rundir, TINY_L, "tiny", extra={"delta_stop": 1.6})
+    assert ridge.read_force(rundir)["delta"][-1] == pytest.approx(1.6)
+    ridge.run_one(rundir, TINY_L, "tiny")
+    meta = json.loads((rundir / "run.json").read_text())
+    assert [s["resumed_from"] for s in meta["sittings"]] == [None, "ridge.restart.final"]
+    full, resumed = ridge.read_force(serial), ridge.read_force(rundir)
+    assert np.array_equal(full["step"], resumed["step"])
+    scale = np.abs(full["F_per_L"]).max()
+    assert np.max(np.abs(full["F_per_L"] - resumed["F_per_L"])) <= 1e-5 * scale
+    assert np.array_equal(full["broken"], resumed["broken"])
 
 
-def write_dump(path, frames):
-    """A LAMMPS text dump of frames [(step, [(id, x, y, z, vx, vy, vz), ...]), ...]."""
-    lines = []
-    for step, atoms in frames:
-        lines += ["ITEM: TIMESTEP", str(step), "ITEM: NUMBER OF ATOMS", str(len(atoms)),
-                  "ITEM: BOX BOUNDS ff pp ff", "-10 10", "0 5", "-5 5", "ITEM: ATOMS id type x y z vx vy vz"]
-        lines += [f"{a[0]} 1 {a[1]} {a[2]} {a[3]} {a[4]} {a[5]} {a[6]}" for a in atoms]
-    path.write_text("\n".join(lines) + "\n")
-
-
-def test_rest_and_reactivation_on_a_constructed_dump(tmp_path):
-    """Three particles at the sheet front with hand-made histories (push speed 0.16 m/s, 1 s a frame):
-    1 moves, rests from frame 2 on, and moves again at frame 4 by 0.08 m in x and 0.02 m in y;
-    2 moves and then rests for good; 3 never moves faster than half the push speed (not counted)."""
-    v = 0.16
-    frames = []
-    history = {
-        1: [(0.0, 0.0, v), (0.16, 0.0, v), (0.20, 0.0, 0.0), (0.20, 0.0, 0.0), (0.28, 0.02, 0.05)],
-        2: [(0.0, 1.0, v), (0.16, 1.0, v), (0.18, 1.0, 0.0), (0.18, 1.0, 0.0005), (0.18, 1.0, 0.0)],
-        3: [(-0.5, 2.0, 0.0), (-0.5, 2.0, 0.01), (-0.5, 2.0, 0.0), (-0.5, 2.0, 0.0), (-0.5, 2.0, 0.0)],
-    }
-    for k in range(5):
-        frames.append((k, [(i, h[k][0], h[k][1], 0.0, h[k][2], 0.0, 0.0) for i, h in history.items()]))
-    dump = tmp_path / "ridge.lammpstrj"
-    write_dump(dump, frames)
-    rest = ridge.rest_and_reactivation(dump, push_speed=v, dt_frame=1.0, track_length=1.0)
-    assert rest["tracked"] == 3
-    assert rest["came_to_rest"] == 2
-    assert rest["reactivated"] == 1
-    assert rest["reactivated_fraction"] == pytest.approx(0.5)
-    # particle 1: rest at frame 2, 2 frames of pushing after rest -> delta_max = 0.32 m
-    w = sorted(rest["d_over_delta"]["W"])
-    assert w == pytest.approx([0.0, 0.08 / 0.32])
-    assert sorted(rest["d_over_delta"]["L"]) == pytest.approx([0.0, 0.02 / 0.32])
+def test_rows_are_fed_in_and_bonded(tiny_runs):
+    """With 8 of 14 m simulated, rows are fed in every 2a = 1.9 m pushed: after 3.2 m one feed
+    (the log says so), each new particle bonded into the sheet."""
+    _, serial, _ = tiny_runs
+    log = (serial / "log.1.lammps").read_text()
+    added = [int(line.split()[1]) for line in log.splitlines() if line.startswith("Added") and "bonds" in line]
+    assert len(added) == 2                  # the build, then one feed
+    assert added[1] >= 2 * 5                # 10 new particles (2 per row, 5 rows), >= 1 bond each

@@ -1,0 +1,89 @@
+"""Command line of the ridge study: ``python -m icedem.ridge {run,study,status,analyse}``.
+
+    python -m icedem.ridge study --size full --lengths 10 --realisations 2 --nice 10
+    python -m icedem.ridge status input_decks/ridge_3d/results/runs
+    python -m icedem.ridge analyse input_decks/ridge_3d/results/runs --window 30 60
+
+``study`` runs one process at a time, each realisation to its δ, and is safe to stop: called
+again it continues every run from its newest restart file.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+
+from icedem import env
+from icedem.ridge import runs
+
+RESULTS = env.ROOT / "input_decks" / "ridge_3d" / "results"
+
+
+def _study(args) -> int:
+    for length in args.lengths:
+        count = args.realisations or runs.REALISATIONS.get(length, 2)
+        for r in range(1, count + 1):
+            rundir = runs.run_dir(args.out, length, r)
+            target = float(dict(args.set).get("delta", runs.SIZES[args.size]["delta"]))
+            if runs.delta_reached(rundir) >= target - 1e-9:
+                print(f"ridge_3d: {rundir.name} already at delta = {target:g} m", flush=True)
+                continue
+            cp = runs.checkpoint(rundir) if (rundir / "run.json").exists() else None
+            print(f"ridge_3d: {rundir.name}: L = {length:g} m, realisation {r} (seed {runs.seed_of(r)}), "
+                  f"size {args.size}, {'resuming from ' + cp.name if cp else 'fresh'}; progress: "
+                  f"tail -f {rundir}/log.*.lammps", flush=True)
+            started = time.time()
+            runs.run_one(rundir, length, args.size, r, args.np, extra=dict(args.set), nice=args.nice)
+            print(f"ridge_3d: {rundir.name} done in {time.time() - started:.0f} s, delta = "
+                  f"{runs.delta_reached(rundir):g} m", flush=True)
+    return 0
+
+
+def _status(args) -> int:
+    for row in runs.status(args.root):
+        eta = f", ETA {row['eta_s'] / 3600:.1f} h at this rate" if row["eta_s"] else ""
+        print(f"{row['run']}: delta {row['delta_reached']:.2f} of {row['delta']:g} m, "
+              f"{row['wall_s'] / 3600:.2f} h so far, checkpoint {row['checkpoint']}{eta}")
+    return 0
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m icedem.ridge",
+                                     description="3D ridge-length study (input_decks/ridge_3d).")
+    sub = parser.add_subparsers(dest="command", required=True)
+    study = sub.add_parser("study", help="run (or continue) the realisations of each ridge length")
+    study.add_argument("--size", choices=sorted(runs.SIZES), default="full",
+                       help="scene size (default full: the published 100 m floe, delta = 60 m)")
+    study.add_argument("--lengths", type=float, nargs="+", default=[10.0, 30.0, 60.0],
+                       help="ridge lengths L (m; default 10 30 60, the order of the study's runs)")
+    study.add_argument("--realisations", type=int, default=0,
+                       help="realisations per length (count; default the study's: 3 at 60 m, else 2)")
+    study.add_argument("--np", type=int, default=1, help="MPI ranks per run (count, default 1)")
+    study.add_argument("--nice", type=int, default=10, help="nice level of the runs (default 10)")
+    study.add_argument("--out", type=Path, default=RESULTS / "runs",
+                       help="directory of the runs, one per L and realisation (default results/runs)")
+    study.add_argument("--set", nargs=2, action="append", default=[], metavar=("VAR", "VALUE"),
+                       help="override a deck variable, e.g. --set mu_r 0.2")
+    st = sub.add_parser("status", help="where each run stands (delta reached, wall time, ETA)")
+    st.add_argument("root", type=Path, nargs="?", default=RESULTS / "runs")
+    ana = sub.add_parser("analyse", help="statistics, figures and tables of the runs")
+    ana.add_argument("root", type=Path, nargs="?", default=RESULTS / "runs")
+    ana.add_argument("--window", type=float, nargs=2, default=(30.0, 60.0), metavar=("LO", "HI"),
+                     help="window of ice pushed for the force statistics (m; default 30 60, the study's)")
+    ana.add_argument("--figures", type=Path, default=RESULTS, help="where figures and tables go")
+    args = parser.parse_args(argv)
+    if args.command == "study":
+        if any(length <= 0 for length in args.lengths):
+            parser.error("ridge lengths must be positive")
+        return _study(args)
+    if args.command == "status":
+        return _status(args)
+    from icedem.ridge import study as study_analysis
+    study_analysis.main(args)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,74 @@
+"""Force records of ridge_3d runs and their statistics.
+
+``ridge_force.txt`` holds one line every ``thermo_every`` steps: step, δ (m), F/L and F_z/L
+(N/m, on the rigid floe over the ridge length), broken bonds, the mean height of the free sheet
+(m), the largest overlaps (spacings a: ice-ice; ice with the rigid floe and the ice; ice with
+the side ice and the ice) and the deepest ice particle (m). A resumed run appends a new segment
+(a new title line); lines an interrupted sitting wrote after its checkpoint are superseded by
+the next segment, which starts at that checkpoint's step.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+COLUMNS = ("step", "delta", "F_per_L", "Fz_per_L", "broken", "z_mobile", "overlap_ice",
+           "overlap_floe", "overlap_side", "z_min")
+
+
+def read_force(rundir: Path) -> dict:
+    """The force record of a run directory (or a ridge_force.txt path) as named columns."""
+    path = Path(rundir)
+    path = path / "ridge_force.txt" if path.is_dir() else path
+    segments, current = [], None
+    for line in path.read_text().splitlines():
+        if line.startswith("#"):
+            current = []
+            segments.append(current)
+        elif line.strip():
+            if current is None:
+                current = []
+                segments.append(current)
+            current.append([float(v) for v in line.split()])
+    rows = []
+    for segment in segments:
+        if not segment:
+            continue
+        first = segment[0][0]
+        rows = [r for r in rows if r[0] < first] + segment
+    if not rows:
+        raise ValueError(f"{path}: no force records")
+    data = np.array(rows)
+    return {name: data[:, k] for k, name in enumerate(COLUMNS)}
+
+
+def force_statistics(delta, force_per_length, window):
+    """Mean and standard deviation of F/L over the pushed-ice window [lo, hi] (the study: 30-60 m)."""
+    lo, hi = window
+    inside = (delta >= lo) & (delta <= hi)
+    if inside.sum() < 2:
+        raise ValueError(f"fewer than two force records in the window delta = {lo}..{hi} m")
+    values = force_per_length[inside]
+    return float(values.mean()), float(values.std(ddof=1))
+
+
+def first_contact(record: dict) -> float:
+    """δ of the first record with a force on the rigid floe (m); NaN if none."""
+    loaded = np.nonzero(record["F_per_L"] != 0.0)[0]
+    return float(record["delta"][loaded[0]]) if len(loaded) else float("nan")
+
+
+def first_peak_ratio(record: dict, span: float = 2.0, later=None):
+    """Largest F/L within ``span`` m of ice pushed after first contact, over the mean F/L of the
+    ``later`` window (default: from first contact + span to the end). With a true slope the
+    study expects no initial peak: a ratio near or below the later peaks' ratio."""
+    delta, force = record["delta"], record["F_per_L"]
+    start = first_contact(record)
+    if not np.isfinite(start):
+        return float("nan")
+    first = force[(delta >= start) & (delta <= start + span)].max()
+    lo, hi = later or (start + span, delta[-1])
+    rest = force[(delta > lo) & (delta <= hi)]
+    return float(first / rest.mean()) if len(rest) and rest.mean() > 0 else float("nan")

@@ -1,0 +1,170 @@
+"""Rubble of a ridge_3d run from its unwrapped dumps (MDAnalysis): rest and reactivation as the
+companion study defines them, the ridge's geometry, and the rubble's potential energy.
+
+Rest and reactivation (the study, §3): the particles "located within the first 20 m of the
+deformable floe" are followed; a particle comes to rest when its speed v_p <= 0.001 m/s; from
+that moment its displacement d against the ice pushed after rest is its trajectory; only
+trajectories with δ >= 10 m of ice pushed after rest count. It is reactivated when it moves
+faster than 0.001 m/s again after its first rest; every such start after a rest is one
+rest/reactivation cycle. d/δ_max is taken in the ridge's width (x, W), depth (z, D) and length
+(y, L) directions, δ_max the ice pushed from the first rest to the end.
+"""
+
+from __future__ import annotations
+
+import warnings
+from pathlib import Path
+
+import numpy as np
+
+REST_SPEED = 0.001        # m/s (the study)
+TRACK_LENGTH = 20.0       # m of the sheet's front that is followed (the study)
+MIN_TRAJECTORY = 10.0     # m of ice pushed after rest for a trajectory to count (the study)
+
+
+def _segments(rundir: Path, pattern: str):
+    files = sorted(Path(rundir).glob(pattern), key=lambda p: int(p.name.split(".")[-2]))
+    if not files:
+        raise FileNotFoundError(f"no dumps {pattern} in {rundir}")
+    return files
+
+
+def read_tracked(rundir: Path, timestep: float):
+    """Steps, IDs, unwrapped positions [frames, atoms, 3] and speeds of the tracked particles,
+    over every sitting's dump (ridge.<first step>.lammpstrj); a later sitting supersedes the
+    frames an interrupted one wrote past its checkpoint. Image flags (ix iy iz), where a dump
+    has them with wrapped x y z, are applied."""
+    from icedem.analysis.readers import universe
+
+    steps, positions, speeds, ids = [], [], [], None
+    for dump in _segments(rundir, "ridge.*.lammpstrj"):
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            u = universe(dump, timestep=timestep)
+        order = np.argsort(u.atoms.ids)
+        if ids is None:
+            ids = u.atoms.ids[order]
+        elif not np.array_equal(ids, u.atoms.ids[order]):
+            raise ValueError(f"{dump}: other particles than the first sitting's dump")
+        seg_steps, seg_pos, seg_speed = [], [], []
+        for ts in u.trajectory:
+            pos = ts.positions.astype(float)
+            if "ix" in ts.data:
+                lengths = ts.dimensions[:3]
+                pos = pos + np.stack([ts.data[k] for k in ("ix", "iy", "iz")], axis=1) * lengths
+            vel = ts.velocities if ts.has_velocities else np.stack([ts.data[k] for k in ("vx", "vy", "vz")], 1)
+            seg_steps.append(round(ts.time / timestep))
+            seg_pos.append(pos[order])
+            seg_speed.append(np.linalg.norm(vel, axis=1)[order])
+        keep = [k for k, s in enumerate(steps) if s < seg_steps[0]]
+        steps = [steps[k] for k in keep] + seg_steps
+        positions = [positions[k] for k in keep] + seg_pos
+        speeds = [speeds[k] for k in keep] + seg_speed
+    return np.array(steps), ids, np.array(positions), np.array(speeds)
+
+
+def rest_and_reactivation(delta, positions, speeds, track_length=TRACK_LENGTH,
+                          rest_speed=REST_SPEED, min_trajectory=MIN_TRAJECTORY, bin_width=0.01):
+    """The study's rest and reactivation statistics from frames at ice pushed ``delta`` [frames]
+    of the tracked particles' unwrapped ``positions`` [frames, atoms, 3] and ``speeds``.
+
+    Returns counts (tracked, came to rest, with a long enough trajectory, reactivated), the
+    reactivated fraction (of the particles that came to rest with a long enough trajectory, as
+    the study counts its 642 of 1200), cycles per particle, d/δ_max per direction and their
+    histograms (bin ``bin_width``), and a per-particle table."""
+    x0 = positions[0, :, 0]
+    tracked = np.nonzero(x0 >= x0.max() - track_length)[0]
+    at_rest = speeds[:, tracked] <= rest_speed
+    table = []
+    for col, atom in enumerate(tracked):
+        rest = at_rest[:, col]
+        if not rest.any():
+            table.append((atom, np.nan, 0.0, 0, np.nan, np.nan, np.nan))
+            continue
+        first = int(np.argmax(rest))
+        after = rest[first:]
+        cycles = int(np.count_nonzero(after[:-1] & ~after[1:]))        # rest -> moving transitions
+        pushed = float(delta[-1] - delta[first])
+        d = np.abs(positions[-1, atom] - positions[first, atom]) / pushed if pushed > 0 else np.full(3, np.nan)
+        table.append((atom, float(delta[first]), pushed, cycles, d[0], d[2], d[1]))
+    table = np.array(table, dtype=float).reshape(-1, 7)
+    rested = np.isfinite(table[:, 1])
+    long_enough = rested & (table[:, 2] >= min_trajectory)
+    reactivated = long_enough & (table[:, 3] > 0)
+    counted = table[long_enough]
+    hist = {}
+    for key, k in (("W", 4), ("D", 5), ("L", 6)):
+        values = counted[:, k]
+        edges = np.arange(0.0, max(bin_width, values.max() if len(values) else 0.0) + 2 * bin_width, bin_width)
+        hist[key] = (np.histogram(values, bins=edges)[0].tolist(), edges.tolist())
+    return {
+        "tracked": int(len(tracked)),
+        "came_to_rest": int(rested.sum()),
+        "long_trajectories": int(long_enough.sum()),
+        "reactivated": int(reactivated.sum()),
+        "reactivated_fraction": float(reactivated.sum() / long_enough.sum()) if long_enough.any() else float("nan"),
+        "cycles_mean": float(counted[:, 3].mean()) if len(counted) else float("nan"),
+        "histograms": hist,
+        "table_columns": ["index", "delta_rest", "pushed_after_rest", "cycles", "dW", "dD", "dL"],
+        "table": table,
+    }
+
+
+def column_potential(z, mass, h, rho_i, rho_w, g=9.81):
+    """Gravity plus buoyancy potential (J) of ice columns of height h centred at z (water at
+    z = 0), relative to floating freely: U(z) = m g z - rho_w g A ∫ s dz, s(z) = submerged
+    length clip(h/2 - z, 0, h), A = m/(rho_i h) (the fix ice/buoyancy column shape)."""
+    z = np.asarray(z, dtype=float)
+    area = np.asarray(mass) / (rho_i * h)
+
+    def submerged_integral(zz):          # ∫_0^z s(z') dz', piecewise in the three regimes
+        lo, hi = -0.5 * h, 0.5 * h
+        zc = np.clip(zz, lo, hi)
+        part = 0.5 * h * zc - 0.5 * zc * zc                     # ∫_0^zc (h/2 - z') dz'
+        return part + h * np.minimum(zz - lo, 0.0)              # below -h/2: s = h
+    z_float = h * (0.5 - rho_i / rho_w)
+    u = mass * g * (z - z_float) - rho_w * g * area * (submerged_integral(z) - submerged_integral(z_float))
+    return u
+
+
+def geometry(positions, radius, mass, length, h, rho_i, rho_w, bin_width, x_range=None):
+    """Ridge geometry from particle positions against the water line (z = 0), per metre of ridge.
+
+    In bins of x (width ``bin_width``) across the whole length: the top (max z + r) and bottom
+    (min z - r) of the ice. Level ice has its top at the freeboard h (1 - rho_i/rho_w) and its
+    bottom at the draft -h rho_i/rho_w. The sail is where the top is above the level top by more
+    than h/2, the keel where the bottom is below the level bottom by more than h/2. Returns the
+    sail height (highest top), keel depth (deepest bottom), keel width (x extent of keel bins),
+    sail and keel cross-sections (m²: the area above the level top and below the level bottom),
+    and the macro-porosity of the ridge bins: 1 - ice volume / envelope volume, the ice volume
+    being the plate volume m/rho_i of each particle there.
+    """
+    x, z = positions[:, 0], positions[:, 2]
+    if x_range is not None:
+        inside = (x >= x_range[0]) & (x <= x_range[1])
+        x, z, radius, mass = x[inside], z[inside], radius[inside], mass[inside]
+    top_level = h * (1.0 - rho_i / rho_w)
+    bottom_level = -h * rho_i / rho_w
+    edges = np.arange(x.min(), x.max() + bin_width, bin_width)
+    index = np.clip(np.digitize(x, edges) - 1, 0, len(edges) - 2)
+    nb = len(edges) - 1
+    top = np.full(nb, -np.inf)
+    bottom = np.full(nb, np.inf)
+    np.maximum.at(top, index, z + radius)
+    np.minimum.at(bottom, index, z - radius)
+    filled = np.isfinite(top)
+    sail = filled & (top > top_level + 0.5 * h)
+    keel = filled & (bottom < bottom_level - 0.5 * h)
+    ridge = sail | keel
+    ice_volume = np.bincount(index, weights=mass / rho_i, minlength=nb)
+    envelope = (top - bottom) * bin_width * length
+    return {
+        "sail_height": float((z + radius).max()),
+        "keel_depth": float(-(z - radius).min()),
+        "keel_width": float(keel.sum() * bin_width),
+        "sail_area": float(((top - top_level)[sail]).sum() * bin_width),
+        "keel_area": float(((bottom_level - bottom)[keel]).sum() * bin_width),
+        "porosity": float(1.0 - ice_volume[ridge].sum() / envelope[ridge].sum()) if ridge.any() else float("nan"),
+        "profile": {"x": (0.5 * (edges[1:] + edges[:-1]))[filled].tolist(),
+                    "top": top[filled].tolist(), "bottom": bottom[filled].tolist()},
+    }

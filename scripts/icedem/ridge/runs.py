@@ -1,0 +1,150 @@
+"""Running input_decks/ridge_3d: one run (fresh or resumed from its restart file), the study's
+realisations, and where each run stands.
+
+A run lives in its own directory: ``ridge_force.txt`` (the force record, appended across
+resumes), ``log.<n>.lammps`` (one log per sitting), ``ridge.<step>.lammpstrj`` (dumps, one file
+per sitting), ``ridge.restart.chunk`` (the checkpoint written after every feed of new rows),
+``ridge.restart.final`` and ``run.json`` (the variables, and the wall time of every sitting).
+Calling :func:`run_one` again on that directory continues the run from its newest restart file.
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+from icedem import deck, lattice
+
+DECK = deck.path("ridge_3d")
+CHECKPOINTS = ("ridge.restart.final", "ridge.restart.chunk")
+
+# Sizes: floe length, length simulated at a time (the far end is fed in), ice pushed, output
+# intervals (steps of the deck's default dt = 5e-5 s: 12500 steps = 0.1 m pushed). The 30 m
+# simulated are 4.4 characteristic lengths (D/(rho_w g))^(1/4) = 6.8 m of the sheet: the fed-in
+# far end is out of reach of the ridge's bending (results/README.md: the feed-in check).
+SIZES = {
+    "tiny": dict(sheet_len=14.0, active_len=8.0, delta=3.2, thermo_every=2000, dump_every=10000),
+    "reduced": dict(sheet_len=40.0, active_len=30.0, delta=20.0, thermo_every=2000, dump_every=12500,
+                    geo_every=125000),
+    "full": dict(sheet_len=100.0, active_len=30.0, delta=60.0, thermo_every=2000, dump_every=12500,
+                 geo_every=125000),
+}
+
+#: the study's realisations per ridge length (3 for L = 60 m, 2 each for 30 and 10 m)
+REALISATIONS = {60.0: 3, 30.0: 2, 10.0: 2}
+BASE_SEED = 2024
+
+
+@dataclass
+class DeckParams:
+    """The deck variables the driver derives; the rest keep the deck's documented defaults."""
+
+    h: float = 0.95
+    a: float = 0.95
+    E: float = 270e6
+    nu: float = 0.3
+    v: float = 0.16
+    dt: float = 5e-5
+
+    def section_width(self) -> float:
+        """Beam width W that gives the hexagonal sheet the plate's bending stiffness (icedem.lattice)."""
+        return lattice.sheet("hexagonal", 3, 4, self.a, self.h, self.E, self.nu).width
+
+
+def seed_of(realisation: int) -> int:
+    """The deck seed of realisation 1, 2, ... (jitter and edge profile)."""
+    if realisation < 1:
+        raise ValueError(f"realisations count from 1, got {realisation}")
+    return BASE_SEED + 1000 * (realisation - 1)
+
+
+def run_dir(root: Path, length: float, realisation: int) -> Path:
+    return Path(root) / f"L{length:g}_r{realisation}"
+
+
+def checkpoint(rundir: Path) -> Path | None:
+    """The newest restart file of a run (final or chunk), or None."""
+    found = [rundir / name for name in CHECKPOINTS if (rundir / name).exists()]
+    return max(found, key=lambda p: p.stat().st_mtime) if found else None
+
+
+def variables_for(length: float, size: str, realisation: int = 1, params: DeckParams | None = None,
+                  extra: dict | None = None) -> dict:
+    params = params or DeckParams()
+    variables = dict(SIZES[size], L=length, h=params.h, a=params.a, E=params.E, nu=params.nu,
+                     v=params.v, dt=params.dt, W=params.section_width(), seed=seed_of(realisation),
+                     outdir=".")
+    variables.update(extra or {})
+    return variables
+
+
+def run_one(rundir: Path, length: float, size: str, realisation: int = 1, nprocs: int = 1,
+            params: DeckParams | None = None, extra: dict | None = None, nice: int = 0,
+            fresh: bool = False) -> Path:
+    """Run (or continue) one realisation into ``rundir``; returns that directory.
+
+    A directory with a restart file continues from it (``resume 1``) unless ``fresh``; the
+    variables must then be those of its first sitting (checked against run.json).
+    """
+    rundir = Path(rundir)
+    rundir.mkdir(parents=True, exist_ok=True)
+    variables = variables_for(length, size, realisation, params, extra)
+    meta_file = rundir / "run.json"
+    meta = json.loads(meta_file.read_text()) if meta_file.exists() and not fresh else None
+    start = checkpoint(rundir) if meta else None
+    if meta and start is not None:
+        changed = {k: (meta["variables"].get(k), v) for k, v in variables.items()
+                   if k not in ("delta", "delta_stop") and str(meta["variables"].get(k)) != str(v)}
+        if changed:
+            raise ValueError(f"{rundir}: cannot resume with other variables than its first sitting: {changed}")
+        variables.update(resume=1, restart_file=start.name)
+    else:
+        for old in rundir.glob("ridge.*"):
+            old.unlink()
+        (rundir / "ridge_force.txt").unlink(missing_ok=True)
+        meta = {"L": length, "size": size, "realisation": realisation, "nprocs": nprocs,
+                "variables": variables, "sittings": []}
+    sitting = len(meta["sittings"]) + 1
+    log = f"log.{sitting}.lammps"
+    started = time.time()
+    result = deck.run(DECK, rundir, variables, nprocs, check=False, log=log, nice=nice)
+    meta["variables"]["delta"] = variables["delta"]
+    meta["sittings"].append({"log": log, "wall_s": result.wall_s, "returncode": result.returncode,
+                             "resumed_from": variables.get("restart_file"), "started": started,
+                             "delta_reached": delta_reached(rundir)})
+    meta_file.write_text(json.dumps(meta, indent=1))
+    if result.failed:
+        errors = [line for line in (result.log + result.stdout + result.stderr).splitlines()
+                  if "ERROR" in line and not line.lstrip().startswith(("if ", "print "))]
+        raise RuntimeError(f"ridge_3d failed for L = {length:g} m in {rundir}: "
+                           f"{errors[-1] if errors else result.stderr[-2000:]}")
+    return rundir
+
+
+def delta_reached(rundir: Path) -> float:
+    """The ice pushed of the last force record of a run (m), 0 before any."""
+    from icedem.ridge.records import read_force
+
+    try:
+        return float(read_force(rundir)["delta"][-1])
+    except (OSError, IndexError, ValueError):
+        return 0.0
+
+
+def status(root: Path) -> list:
+    """Where each run under ``root`` stands: delta reached of delta, wall time, checkpoint."""
+    rows = []
+    for meta_file in sorted(Path(root).glob("*/run.json")):
+        meta = json.loads(meta_file.read_text())
+        rundir = meta_file.parent
+        reached = delta_reached(rundir)
+        wall = sum(s["wall_s"] for s in meta["sittings"])
+        target = float(meta["variables"]["delta"])
+        cp = checkpoint(rundir)
+        rows.append({"run": rundir.name, "L": meta["L"], "realisation": meta["realisation"],
+                     "delta_reached": reached, "delta": target, "wall_s": wall,
+                     "checkpoint": cp.name if cp else None,
+                     "eta_s": wall * (target - reached) / reached if reached > 0 else None})
+    return rows
