@@ -7,19 +7,30 @@ import json
 
 import numpy as np
 import pytest
+from filelock import FileLock
 
 from icedem import ridge
+from icedem.ridge.rubble import floe_penetration, read_tracked
 
 TINY_L = 4.0
 A = 0.95
 
 
 @pytest.fixture(scope="module")
-def tiny_runs(tmp_path_factory):
-    root = tmp_path_factory.mktemp("ridge")
-    serial = ridge.run_one(root / "serial", TINY_L, "tiny", nprocs=1)
-    parallel = ridge.run_one(root / "parallel", TINY_L, "tiny", nprocs=2)
-    return root, serial, parallel
+def tiny_runs(tmp_path_factory, worker_id):
+    """The serial and two-rank tiny runs, made once per test session: under pytest-xdist every
+    worker that runs a test of this module would make them again, so the first makes them in
+    the session's shared directory, under a lock, and the others read them."""
+    if worker_id == "master":
+        root = tmp_path_factory.mktemp("ridge")
+    else:
+        root = tmp_path_factory.getbasetemp().parent / "ridge_tiny_runs"
+    with FileLock(f"{root}.lock"):
+        if not (root / "made").exists():
+            ridge.run_one(root / "serial", TINY_L, "tiny", nprocs=1)
+            ridge.run_one(root / "parallel", TINY_L, "tiny", nprocs=2)
+            (root / "made").touch()
+    return root, root / "serial", root / "parallel"
 
 
 def test_the_push_reaches_its_delta_and_ice_ridges(tiny_runs):
@@ -46,13 +57,21 @@ def test_no_penetration_of_the_rigid_floe_and_no_crushing_through(tiny_runs):
         assert rec["overlap_floe"].max() <= 0.1
         assert rec["overlap_ice"].max() <= 2 * 0.05 * d_p
         assert rec["overlap_side"].max() <= 0.1
+        # and from the dumps: no particle of the initial sheet passes the floe's outline by more
+        # than 0.1 a plus the bumps between its face particles (a/4 apart: 0.03 a)
+        steps, _, pos, _ = read_tracked(run, 5e-5)
+        radius = 0.5 * A * (1 - 2 * np.sqrt(2) * 0.05)
+        assert len(steps) > 30
+        assert floe_penetration(pos, radius, A, 920.0, 1010.0).max() <= (0.1 + 0.03) * A
 
 
 def test_two_ranks_give_the_same_record(tiny_runs):
     """Before the first break the loading is smooth: 1 and 2 ranks agree to 1e-6 of the largest
-    force. After it the failure sequence may differ at round-off; the broken-bond counts then
-    agree within 10 % and the mean F/L over the rest of the push within 30 % (a single tiny
-    realisation: the tolerance is its own std over the mean)."""
+    force (measured: 4e-8). Through the first failures, to δ = 0.5 m, the two stay within 1e-4
+    of it (measured: 3e-7), with the same broken bonds: they differ by the round-off of a
+    different summation order only. That difference then grows through the later failures
+    (the failure sequence is chaotic), so beyond it both must ridge, and their statistics can
+    only be compared as distributions over realisations."""
     _, serial, parallel = tiny_runs
     r1, r2 = ridge.read_force(serial), ridge.read_force(parallel)
     assert np.array_equal(r1["step"], r2["step"])
@@ -60,17 +79,22 @@ def test_two_ranks_give_the_same_record(tiny_runs):
     scale = np.abs(r1["F_per_L"]).max()
     assert intact.sum() > 10
     assert np.max(np.abs(r1["F_per_L"][intact] - r2["F_per_L"][intact])) <= 1e-6 * scale
-    assert abs(r1["broken"][-1] - r2["broken"][-1]) <= 0.1 * r1["broken"][-1]
-    late = r1["delta"] > 1.0
-    m1, m2 = r1["F_per_L"][late].mean(), r2["F_per_L"][late].mean()
-    assert abs(m1 - m2) <= 0.3 * max(m1, m2)
+    early = r1["delta"] <= 0.5
+    assert r1["broken"][early][-1] > 0
+    assert np.max(np.abs(r1["F_per_L"][early] - r2["F_per_L"][early])) <= 1e-4 * scale
+    assert np.array_equal(r1["broken"][early], r2["broken"][early])
+    for rec in (r1, r2):
+        assert rec["broken"][-1] > r1["broken"][early][-1]
+        assert rec["F_per_L"][rec["delta"] > 1.0].mean() > 0.0
 
 
 def test_resumed_run_matches_the_uninterrupted_one(tiny_runs, tmp_path):
-    """Stopped at δ = 1.6 m (a restart file) and resumed with one call to run_one: the records
-    agree with the uninterrupted run to 1e-5 of the largest force (LAMMPS's restart of the
-    damped beams and contacts is exact up to the half-step velocities, docs/bond_ice_beam.md),
-    and the resumed record has no gap or repeated step."""
+    """Stopped at δ = 1.6 m (a restart file) and resumed with one call to run_one: the record
+    is the uninterrupted run's exactly up to the restart, and within 1e-9 of the largest force
+    for the next 0.3 m (measured: 2e-12; the restarted run sums its forces in another order,
+    a round-off difference), with the same broken bonds; the difference then grows through
+    the later failures (measured: 1e-10 by 2.2 m, 1.5 % at 3.2 m), as any round-off does in a chaotic
+    failure sequence. The resumed record has no gap or repeated step."""
     _, serial, _ = tiny_runs
     rundir = tmp_path / "resumed"
     ridge.run_one(rundir, TINY_L, "tiny", extra={"delta_stop": 1.6})
@@ -81,8 +105,11 @@ def test_resumed_run_matches_the_uninterrupted_one(tiny_runs, tmp_path):
     full, resumed = ridge.read_force(serial), ridge.read_force(rundir)
     assert np.array_equal(full["step"], resumed["step"])
     scale = np.abs(full["F_per_L"]).max()
-    assert np.max(np.abs(full["F_per_L"] - resumed["F_per_L"])) <= 1e-5 * scale
-    assert np.array_equal(full["broken"], resumed["broken"])
+    before = full["delta"] <= 1.6 + 1e-9
+    assert np.array_equal(full["F_per_L"][before], resumed["F_per_L"][before])
+    after = ~before & (full["delta"] <= 1.9)
+    assert np.max(np.abs(full["F_per_L"][after] - resumed["F_per_L"][after])) <= 1e-9 * scale
+    assert np.array_equal(full["broken"][before | after], resumed["broken"][before | after])
 
 
 def test_rows_are_fed_in_and_bonded(tiny_runs):

@@ -1,6 +1,6 @@
 #!/bin/bash
 # one process at a time: the feed-in check, then the study's L = 10 m realisations
-cd /work/wt/ridge
+cd "$(dirname "$0")/../../.."
 R=input_decks/ridge_3d/results
 for a in 60 30; do
   d=$R/feed_check/active$a; mkdir -p $d

@@ -24,16 +24,15 @@ _KEYS = ("h", "nlayers", "Lratio", "vpush", "dpush", "E", "rho_i", "dtfactor")
 
 
 RIDGE_LENGTHS = (10.0, 30.0, 60.0)      # the study's ridge lengths L (m)
-RIDGE_SHEET_FULL = 100.0                 # full-size sheet length (m), README "full"
-RIDGE_DELTA_FULL = 60.0                  # ice pushed in the study (m)
 RIDGE_DT_PUBLISHED = 6e-6                # the study's time step (s)
 
 
 def ridge(decks: Path, workdir: Path, steps, warm, nice, log):
-    """The 3D ridge deck at its full size (sheet 100 m) for each ridge length L, run for
-    ``warm`` untimed and ``steps`` timed steps from the start of the push; the measured seconds
-    per step give the core-hours of the full push (delta = 60 m at the deck's speed), with the
-    deck's time step and with the published one."""
+    """The 3D ridge deck at the study's full size (icedem.ridge.runs.SIZES["full"]: a 100 m floe
+    fed in 30 m at a time) for each ridge length L, through the one deck runner: a first sitting
+    pushes ``warm`` steps and writes its restart file, a second resumes from it for ``steps``
+    timed steps (its own "Loop time"); the measured seconds per step give the core-hours of the
+    full push (delta = 60 m at the deck's speed), with the deck's time step and the published one."""
     deck = decks / "ridge_3d" / "in.ridge_3d"
     if not deck.exists():
         found = sorted(p.name for p in decks.glob("*ridge*")) if decks.exists() else []
@@ -43,28 +42,25 @@ def ridge(decks: Path, workdir: Path, steps, warm, nice, log):
         if found:
             note += f" (found {', '.join(found)}, but not ridge_3d/in.ridge_3d)"
         return {"status": "missing", "note": note}
-    text = deck.read_text()
+    from icedem.ridge import runs as ridge_runs
+
     defaults = icedem_deck.defaults(deck)
-    v, dt = defaults.get("v"), defaults.get("dt")
-    split = re.compile(r"^run\s+\$\{nsteps\}\s*$", flags=re.M)
-    if v is None or dt is None or len(split.findall(text)) != 1:
-        return {"status": "unreadable",
-                "note": "the ridge deck's v, dt or its final `run ${nsteps}` could not be found"}
-    text = split.sub(f"run {warm} post no\nrun {steps}", text)
-    full_steps = round(RIDGE_DELTA_FULL / (v * dt))
-    pub_steps = round(RIDGE_DELTA_FULL / (v * RIDGE_DT_PUBLISHED))
+    v, dt = defaults["v"], ridge_runs.DeckParams().dt
+    full = ridge_runs.SIZES["full"]
+    full_steps = round(full["delta"] / (v * dt))
+    pub_steps = round(full["delta"] / (v * RIDGE_DT_PUBLISHED))
     res = {"status": "measured", "deck": "input_decks/ridge_3d/in.ridge_3d", "v": v, "dt": dt,
            "full_push_steps": full_steps, "published_dt_steps": pub_steps, "runs": []}
     lines = []
     for L in RIDGE_LENGTHS:
         wd = workdir / f"L{L:g}"
-        wd.mkdir(parents=True, exist_ok=True)
-        head = (f"variable L index {L:g}\nvariable sheet_len index {RIDGE_SHEET_FULL:g}\n"
-                f"variable delta index {v * dt * (warm + steps):.10g}\n"
-                f"variable thermo_every index {steps}\nvariable outdir index {wd}\n")
+        variables = dict(ridge_runs.variables_for(L, "full"), dump_every=0, geo_every=0,
+                         thermo_every=steps, delta_stop=v * dt * warm)
         log(f"  ridge_3d at full size, L = {L:g} m: {warm} + {steps} steps from the start of the push")
-        out_log, _ = runner.run_deck(head + text, wd, nranks=1, nice=nice, timeout=1800)
-        runs = [r for r in logparse.run_summaries(out_log) if "sections" in r]
+        icedem_deck.run(deck, wd, variables, nice=nice, timeout=1800, log="log.warm.lammps")
+        variables.update(delta_stop=v * dt * (warm + steps), resume=1, restart_file="ridge.restart.final")
+        timed = icedem_deck.run(deck, wd, variables, nice=nice, timeout=1800, log="log.timed.lammps")
+        runs = [r for r in logparse.run_summaries(timed.log) if "sections" in r]
         if not runs:
             raise runner.RunFailed(f"ridge_3d L = {L:g}: no timed run in the log")
         run = runs[-1]
@@ -85,11 +81,10 @@ def ridge(decks: Path, workdir: Path, steps, warm, nice, log):
             f"step; the full push is {ch:.3g} core-hours with the deck's dt = {dt:g} s"
             + (f" ({ch * cpu / 100:.3g} scaled by the CPU share)" if cpu else "")
             + f", {ch_pub:.3g} core-hours with the published dt = {RIDGE_DT_PUBLISHED:g} s")
-    lines.insert(0, f"- the full push, delta = {RIDGE_DELTA_FULL:g} m at v = {v:g} m/s, is "
+    lines.insert(0, f"- the full push, delta = {full['delta']:g} m at v = {v:g} m/s, is "
                     f"{full_steps} steps of the deck's dt = {dt:g} s, or {pub_steps} steps of "
-                    f"the published dt = {RIDGE_DT_PUBLISHED:g} s; sheet {RIDGE_SHEET_FULL:g} m "
-                    "long (the deck README's full size), every other variable at the deck's "
-                    "default")
+                    f"the published dt = {RIDGE_DT_PUBLISHED:g} s; a {full['sheet_len']:g} m floe "
+                    f"fed in {full['active_len']:g} m at a time (icedem.ridge's full size)")
     lines.append("- the rate is measured at the start of the push, before the ridge has "
                  "formed; mid-ridging there are more contacts and broken bonds, so these are "
                  "lower bounds")

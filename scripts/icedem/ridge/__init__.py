@@ -10,6 +10,7 @@ fails, the ridge's geometry, and how rubble particles come to rest and move agai
   realisations; where each run stands.
 * :mod:`icedem.ridge.records`: force records and their statistics.
 * :mod:`icedem.ridge.rubble`: rest and reactivation, and ridge geometry, from unwrapped dumps.
+* :mod:`icedem.ridge.study`: the analysis of all runs (``analyse``): statistics, tables, figures.
 """
 
 from icedem.ridge.records import first_contact, first_peak_ratio, force_statistics, read_force

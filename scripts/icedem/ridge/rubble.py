@@ -63,17 +63,28 @@ def read_tracked(rundir: Path, timestep: float):
     return np.array(steps), ids, np.array(positions), np.array(speeds)
 
 
+def rubble_mask(positions, ids, broken_ids, h):
+    """Which particles are rubble: those with a broken bond, or displaced from the level sheet
+    (their height at some frame more than h/2 from their initial one). The rest of the tracked
+    particles are intact level ice, which also comes to rest when the sheet stalls."""
+    moved = np.abs(positions[:, :, 2] - positions[0, :, 2]).max(axis=0) > 0.5 * h
+    return moved | np.isin(ids, np.asarray(broken_ids, dtype=ids.dtype))
+
+
 def rest_and_reactivation(delta, positions, speeds, track_length=TRACK_LENGTH,
-                          rest_speed=REST_SPEED, min_trajectory=MIN_TRAJECTORY, bin_width=0.01):
+                          rest_speed=REST_SPEED, min_trajectory=MIN_TRAJECTORY, bin_width=0.01,
+                          among=None):
     """The study's rest and reactivation statistics from frames at ice pushed ``delta`` [frames]
-    of the tracked particles' unwrapped ``positions`` [frames, atoms, 3] and ``speeds``.
+    of the tracked particles' unwrapped ``positions`` [frames, atoms, 3] and ``speeds``;
+    ``among`` (a mask over the atoms, e.g. :func:`rubble_mask`) restricts them to those atoms.
 
     Returns counts (tracked, came to rest, with a long enough trajectory, reactivated), the
     reactivated fraction (of the particles that came to rest with a long enough trajectory, as
     the study counts its 642 of 1200), cycles per particle, d/δ_max per direction and their
     histograms (bin ``bin_width``), and a per-particle table."""
     x0 = positions[0, :, 0]
-    tracked = np.nonzero(x0 >= x0.max() - track_length)[0]
+    front = x0 >= x0.max() - track_length
+    tracked = np.nonzero(front if among is None else front & among)[0]
     at_rest = speeds[:, tracked] <= rest_speed
     table = []
     for col, atom in enumerate(tracked):
@@ -168,3 +179,29 @@ def geometry(positions, radius, mass, length, h, rho_i, rho_w, bin_width, x_rang
         "profile": {"x": (0.5 * (edges[1:] + edges[:-1]))[filled].tolist(),
                     "top": top[filled].tolist(), "bottom": bottom[filled].tolist()},
     }
+
+
+
+def floe_penetration(positions, radius, h, rho_i, rho_w):
+    """How far each ice particle's surface passes into the rigid floe (m; negative: its gap),
+    the floe as the deck builds it in the x-z plane: 2h thick, floating (top 2h(1 - rho_i/rho_w),
+    bottom -2h rho_i/rho_w), its face the plane at 30° from the lip (x = 0, top) down to the
+    foot on the bottom, and on to +x. The radius less the centre's distance to that outline
+    (plus its depth inside). The floe's particles have their outer surface on the outline, so a
+    sphere resting on them passes it by its contact overlap plus at most the bumps between them."""
+    p = np.stack([positions[..., 0], positions[..., 2]], axis=-1)
+    top, bottom = 2 * h * (1 - rho_i / rho_w), -2 * h * rho_i / rho_w
+    lip, foot = np.array([0.0, top]), np.array([(top - bottom) * np.sqrt(3.0), bottom])
+
+    def to_segment(a, b):            # distance to the segment a-b (b may lie at +inf in x)
+        if np.isinf(b[0]):
+            q = np.stack([np.maximum(p[..., 0], a[0]), np.full(p.shape[:-1], a[1])], axis=-1)
+        else:
+            t = np.clip(((p - a) @ (b - a)) / ((b - a) @ (b - a)), 0.0, 1.0)
+            q = a + t[..., None] * (b - a)
+        return np.linalg.norm(p - q, axis=-1)
+
+    edges = [(lip, np.array([np.inf, top])), (lip, foot), (foot, np.array([np.inf, bottom]))]
+    dist = np.min([to_segment(a, b) for a, b in edges], axis=0)
+    inside = (p[..., 1] <= top) & (p[..., 1] >= bottom) & (p[..., 0] * 0.5 + (p[..., 1] - top) * np.sqrt(3.0) / 2 >= 0)
+    return radius + np.where(inside, dist, -dist)

@@ -4,13 +4,15 @@ realisations, and where each run stands.
 A run lives in its own directory: ``ridge_force.txt`` (the force record, appended across
 resumes), ``log.<n>.lammps`` (one log per sitting), ``ridge.<step>.lammpstrj`` (dumps, one file
 per sitting), ``ridge.restart.chunk`` (the checkpoint written after every feed of new rows),
-``ridge.restart.final`` and ``run.json`` (the variables, and the wall time of every sitting).
+``ridge.restart.final``, ``in.ridge_3d`` (the deck as it was at the first sitting, which every
+later sitting runs) and ``run.json`` (the variables, and the wall time of every sitting).
 Calling :func:`run_one` again on that directory continues the run from its newest restart file.
 """
 
 from __future__ import annotations
 
 import json
+import shutil
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -101,19 +103,24 @@ def run_one(rundir: Path, length: float, size: str, realisation: int = 1, nprocs
             raise ValueError(f"{rundir}: cannot resume with other variables than its first sitting: {changed}")
         variables.update(resume=1, restart_file=start.name)
     else:
-        for old in rundir.glob("ridge.*"):
+        for old in list(rundir.glob("ridge.*")) + list(rundir.glob("ridge_*")) + list(rundir.glob("log.*")):
             old.unlink()
-        (rundir / "ridge_force.txt").unlink(missing_ok=True)
+        # the run keeps its own copy of the deck: a sitting resumed later runs the same input
+        # (LAMMPS re-reads its input file at every loop of the deck's chunks)
+        shutil.copyfile(DECK, rundir / DECK.name)
         meta = {"L": length, "size": size, "realisation": realisation, "nprocs": nprocs,
                 "variables": variables, "sittings": []}
     sitting = len(meta["sittings"]) + 1
     log = f"log.{sitting}.lammps"
-    started = time.time()
-    result = deck.run(DECK, rundir, variables, nprocs, check=False, log=log, nice=nice)
     meta["variables"]["delta"] = variables["delta"]
-    meta["sittings"].append({"log": log, "wall_s": result.wall_s, "returncode": result.returncode,
-                             "resumed_from": variables.get("restart_file"), "started": started,
-                             "delta_reached": delta_reached(rundir)})
+    entry = {"log": log, "wall_s": None, "returncode": None,
+             "resumed_from": variables.get("restart_file"), "started": time.time()}
+    meta["sittings"].append(entry)
+    # written before the sitting too: a sitting that is killed leaves a run that resumes from
+    # its chunk restart file (its wall time then stays unknown: null)
+    meta_file.write_text(json.dumps(meta, indent=1))
+    result = deck.run(rundir / DECK.name, rundir, variables, nprocs, check=False, log=log, nice=nice)
+    entry.update(wall_s=result.wall_s, returncode=result.returncode, delta_reached=delta_reached(rundir))
     meta_file.write_text(json.dumps(meta, indent=1))
     if result.failed:
         errors = [line for line in (result.log + result.stdout + result.stderr).splitlines()
@@ -133,6 +140,11 @@ def delta_reached(rundir: Path) -> float:
         return 0.0
 
 
+def wall_time(meta: dict) -> float:
+    """Wall seconds of a run's finished sittings (a killed sitting's time is not known)."""
+    return sum(s["wall_s"] for s in meta["sittings"] if s["wall_s"] is not None)
+
+
 def status(root: Path) -> list:
     """Where each run under ``root`` stands: delta reached of delta, wall time, checkpoint."""
     rows = []
@@ -140,7 +152,7 @@ def status(root: Path) -> list:
         meta = json.loads(meta_file.read_text())
         rundir = meta_file.parent
         reached = delta_reached(rundir)
-        wall = sum(s["wall_s"] for s in meta["sittings"])
+        wall = wall_time(meta)
         target = float(meta["variables"]["delta"])
         cp = checkpoint(rundir)
         rows.append({"run": rundir.name, "L": meta["L"], "realisation": meta["realisation"],

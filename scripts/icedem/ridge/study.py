@@ -1,0 +1,242 @@
+"""The study's analysis of all runs under a directory (``python -m icedem.ridge analyse``):
+summary.json (the statistics table), per-particle rest tables, and the figures.
+
+Per run: the δ reached, the mean and std of F/L over the window (only once the run has pushed
+through the whole window), the first-contact force against the later force, rest and
+reactivation of the tracked particles, and the ridge geometry of every snapshot. Per L: the
+mean over realisations of the per-run means and stds, their spread (std between
+realisations), and the ratio of the std at the shortest to that at the longest L.
+"""
+
+from __future__ import annotations
+
+import json
+import warnings
+from pathlib import Path
+
+import numpy as np
+
+from icedem import deck
+from icedem.plotting import pyplot, save_figure
+from icedem.ridge import records, rubble, runs
+
+
+def _meta(rundir: Path) -> dict:
+    return json.loads((rundir / "run.json").read_text())
+
+
+def _variables(rundir: Path) -> dict:
+    """A run's deck variables: the deck's defaults, overridden by those the run was given."""
+    return {**deck.defaults("ridge_3d"), **_meta(rundir)["variables"]}
+
+
+def breaks(rundir: Path) -> np.ndarray:
+    """Every bond break of a run: rows (ID 1, ID 2, step, time, x, y, z, stress ratio), each once."""
+    rows = []
+    for path in sorted(rundir.glob("ridge_breaks.*.txt")):
+        lines = path.read_text().splitlines()
+        start = next(k for k, line in enumerate(lines) if line.startswith("ITEM: ENTRIES")) + 1
+        rows += [[float(v) for v in line.split()] for line in lines[start:] if line.strip()]
+    if not rows:
+        return np.zeros((0, 8))
+    data = np.unique(np.array(rows), axis=0)
+    return data[np.argsort(data[:, 2])]
+
+
+def run_summary(rundir: Path, window) -> dict:
+    meta = _meta(rundir)
+    var = meta["variables"]
+    rec = records.read_force(rundir)
+    entry = {"run": rundir.name, "L": meta["L"], "realisation": meta["realisation"],
+             "seed": int(var["seed"]), "delta": float(var["delta"]),
+             "delta_reached": float(rec["delta"][-1]), "window": list(window),
+             "wall_s": runs.wall_time(meta),
+             "broken_bonds": int(rec["broken"][-1]),
+             "max_overlap_ice_a": float(rec["overlap_ice"].max()),
+             "max_overlap_floe_a": float(rec["overlap_floe"].max()),
+             "max_overlap_side_a": float(rec["overlap_side"].max()),
+             "deepest_ice_m": float(rec["z_min"].min()),
+             "first_contact_delta": records.first_contact(rec),
+             "first_peak_over_later_mean": records.first_peak_ratio(rec),
+             "mean_F_per_L": None, "std_F_per_L": None}
+    if list(rundir.glob("ridge.*.lammpstrj")):
+        # the front position against the face: the initial sheet's deepest pass of the floe's outline
+        v = _variables(rundir)
+        _, _, pos, _ = rubble.read_tracked(rundir, float(v["dt"]))
+        radius = 0.5 * float(v["a"]) * (1 - 2 * np.sqrt(2) * float(v["jitter"]))
+        entry["max_floe_penetration_a"] = float(rubble.floe_penetration(
+            pos, radius, float(v["h"]), float(v["rho_i"]), float(v["rho_w"])).max() / float(v["a"]))
+    if entry["delta_reached"] >= window[1] - 1e-9:
+        entry["mean_F_per_L"], entry["std_F_per_L"] = records.force_statistics(rec["delta"], rec["F_per_L"], window)
+    return entry
+
+
+def rest_summary(rundir: Path, out: Path) -> dict | None:
+    """Rest and reactivation of a run's tracked particles; the per-particle table goes to ``out``."""
+    var = _meta(rundir)["variables"]
+    if not list(rundir.glob("ridge.*.lammpstrj")):
+        return None
+    steps, ids, pos, speed = rubble.read_tracked(rundir, float(var["dt"]))
+    delta = float(var["v"]) * float(var["dt"]) * steps
+    rest = rubble.rest_and_reactivation(delta, pos, speed)
+    table = rest.pop("table")
+    table[:, 0] = ids[table[:, 0].astype(int)]
+    np.savetxt(out, table, fmt="%.6g", header=" ".join(["id"] + rest.pop("table_columns")[1:]))
+    # the same restricted to rubble (a push shorter than the study's leaves intact level ice
+    # among the particles at rest)
+    broken = breaks(rundir)[:, :2].ravel()
+    only = rubble.rest_and_reactivation(delta, pos, speed,
+                                        among=rubble.rubble_mask(pos, ids, broken, float(var["h"])))
+    rest["rubble_only"] = {k: v for k, v in only.items() if k not in ("table", "table_columns", "histograms")}
+    return rest
+
+
+def geometry_series(rundir: Path) -> list:
+    """Ridge geometry of every snapshot ridge_geo.<step>.lammpstrj (x from 10 m before the rigid floe)."""
+    from icedem.analysis.readers import universe
+
+    var = _variables(rundir)
+    h, a = float(var["h"]), float(var["a"])
+    out = []
+    files = sorted(rundir.glob("ridge_geo.*.lammpstrj"), key=lambda p: int(p.name.split(".")[-2]))
+    for path in files:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            u = universe(path, timestep=float(var["dt"]))
+        ts = u.trajectory[0]
+        geo = rubble.geometry(ts.positions.astype(float), ts.data["radius"], ts.data["mass"],
+                              _length(rundir), h, float(var["rho_i"]), float(var["rho_w"]), a,
+                              x_range=(-10.0, np.inf))
+        geo.pop("profile")
+        geo["delta"] = float(var["v"]) * ts.time
+        out.append(geo)
+    return out
+
+
+def _length(rundir: Path) -> float:
+    for log in sorted(rundir.glob("log.*.lammps")):
+        for line in log.read_text().splitlines():
+            if line.startswith("ridge_3d: L = "):
+                return float(line.split()[3])
+    raise ValueError(f"{rundir}: no 'ridge_3d: L = ' line in its logs")
+
+
+def per_length(entries) -> list:
+    out = []
+    for length in sorted({e["L"] for e in entries}, reverse=True):
+        done = [e for e in entries if e["L"] == length and e["mean_F_per_L"] is not None]
+        row = {"L": length, "runs": len([e for e in entries if e["L"] == length]), "complete": len(done)}
+        if done:
+            means = np.array([e["mean_F_per_L"] for e in done])
+            stds = np.array([e["std_F_per_L"] for e in done])
+            row.update(mean_F_per_L=float(means.mean()), std_F_per_L=float(stds.mean()),
+                       spread_of_means=float(means.std(ddof=1)) if len(done) > 1 else None)
+        out.append(row)
+    return out
+
+
+def analyse(root: Path, window=(30.0, 60.0), figures: Path | None = None) -> dict:
+    root = Path(root)
+    figures = Path(figures or root.parent)
+    rundirs = sorted(p.parent for p in root.glob("*/run.json") if (p.parent / "ridge_force.txt").exists())
+    if not rundirs:
+        raise FileNotFoundError(f"no ridge_3d runs (run.json and ridge_force.txt) under {root}")
+    entries = []
+    for rundir in rundirs:
+        entry = run_summary(rundir, window)
+        rest = rest_summary(rundir, figures / f"rest_{rundir.name}.txt")
+        if rest is not None:
+            entry["rest"] = {k: v for k, v in rest.items() if k != "histograms"}
+            entry["_hist"] = rest["histograms"]
+        entry["geometry"] = geometry_series(rundir)
+        entries.append(entry)
+    summary = {"window": list(window), "runs": entries, "per_L": per_length(entries)}
+    by_l = {row["L"]: row for row in summary["per_L"] if "std_F_per_L" in row}
+    if len(by_l) > 1:
+        short, long_ = min(by_l), max(by_l)
+        summary["std_ratio_shortest_over_longest"] = by_l[short]["std_F_per_L"] / by_l[long_]["std_F_per_L"]
+    plot_force_records(rundirs, entries, figures / "ridge_force_per_length.png")
+    plot_failure_positions(rundirs, figures / "ridge_failure_positions.png")
+    with_rest = [e for e in entries if "_hist" in e]
+    if with_rest:
+        plot_rest_histograms(with_rest, figures / "ridge_rest_displacement.png")
+    for e in entries:
+        e.pop("_hist", None)
+    (figures / "summary.json").write_text(json.dumps(summary, indent=1))
+    return summary
+
+
+def plot_force_records(rundirs, entries, path: Path) -> None:
+    """F/L against δ, one panel per L (longest on top, as the study's Fig. 3), shared y axis."""
+    plt = pyplot()
+    lengths = sorted({e["L"] for e in entries}, reverse=True)
+    fig, axes = plt.subplots(len(lengths), 1, figsize=(7, 2.2 * len(lengths) + 0.6), sharex=True,
+                             sharey=True, squeeze=False)
+    for ax, length in zip(axes[:, 0], lengths):
+        for rundir, e in zip(rundirs, entries):
+            if e["L"] == length:
+                rec = records.read_force(rundir)
+                ax.plot(rec["delta"], rec["F_per_L"] / 1e3, lw=0.7, label=f"r{e['realisation']}")
+        ax.set_ylabel("F/L (kN/m)")
+        ax.set_title(f"L = {length:g} m", fontsize=9, loc="left")
+        ax.legend(fontsize=7, loc="upper right")
+        ax.grid(alpha=0.3)
+    axes[-1, 0].set_xlabel("ice pushed δ (m)")
+    save_figure(fig, path, dpi=120)
+
+
+def plot_failure_positions(rundirs, path: Path) -> None:
+    """Where along the ridge (y) bonds break against δ, one panel per run."""
+    plt = pyplot()
+    fig, axes = plt.subplots(1, len(rundirs), figsize=(3.2 * len(rundirs), 3.2), squeeze=False)
+    for ax, rundir in zip(axes[0], rundirs):
+        var = _meta(rundir)["variables"]
+        b = breaks(rundir)
+        if len(b):
+            sc = ax.scatter(float(var["v"]) * b[:, 3], b[:, 5], c=b[:, 4], s=3, cmap="viridis")
+            fig.colorbar(sc, ax=ax, label="x of the break (m)")
+        ax.set_xlabel("ice pushed δ (m)")
+        ax.set_ylabel("y along the ridge (m)")
+        ax.set_title(rundir.name, fontsize=9, loc="left")
+    save_figure(fig, path, dpi=120)
+
+
+def plot_rest_histograms(entries, path: Path) -> None:
+    """Histograms of d/δ_max after rest in W, D, L (bin 0.01), one row per run (the study's Fig. 4)."""
+    plt = pyplot()
+    fig, axes = plt.subplots(len(entries), 3, figsize=(10, 2.6 * len(entries)), squeeze=False)
+    for row, e in zip(axes, entries):
+        for ax, key in zip(row, ("W", "D", "L")):
+            counts, edges = e["_hist"][key]
+            ax.stairs(counts, edges)
+            ax.set_xlabel(f"d_{key}/δ_max")
+        row[0].set_ylabel(f"{e['run']}: particles")
+    save_figure(fig, path, dpi=120)
+
+
+def main(args) -> None:
+    summary = analyse(args.root, tuple(args.window), args.figures)
+    for e in summary["runs"]:
+        stats = (f"F/L = {e['mean_F_per_L'] / 1e3:.2f} ± {e['std_F_per_L'] / 1e3:.2f} kN/m"
+                 if e["mean_F_per_L"] is not None else "window not reached")
+        print(f"{e['run']}: delta {e['delta_reached']:.2f} of {e['delta']:g} m, {stats}, "
+              f"{e['broken_bonds']} broken bonds, largest overlaps ice {e['max_overlap_ice_a']:.3f} a, "
+              f"floe <= {e['max_overlap_floe_a']:.3f} a")
+    print(f"wrote {Path(args.figures) / 'summary.json'}")
+
+
+def feed_check(whole: Path, fed: Path, window) -> dict:
+    """The force record of a run fed in at the far end against that of the whole sheet: the
+    largest difference before the first break (relative to the largest force), and the mean and
+    std of F/L and the broken bonds of each over ``window``."""
+    a, b = records.read_force(whole), records.read_force(fed)
+    n = min(len(a["step"]), len(b["step"]))
+    intact = (a["broken"][:n] == 0) & (b["broken"][:n] == 0)
+    scale = float(np.abs(a["F_per_L"]).max())
+    out = {"window": list(window), "records": n,
+           "before_first_break_max_diff_over_max_F": float(np.abs(a["F_per_L"][:n] - b["F_per_L"][:n])[intact].max() / scale)}
+    for name, rec in (("whole", a), ("fed", b)):
+        mean, std = records.force_statistics(rec["delta"], rec["F_per_L"], window)
+        inside = (rec["delta"] >= window[0]) & (rec["delta"] <= window[1])
+        out[name] = {"mean_F_per_L": mean, "std_F_per_L": std, "broken_bonds": int(rec["broken"][inside][-1])}
+    return out

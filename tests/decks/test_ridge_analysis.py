@@ -1,0 +1,158 @@
+"""icedem.ridge's analysis on constructed data with known answers: force records across resumed
+sittings, rest and reactivation (with a periodic wrap), the geometry and potential energy of a
+synthetic pile, and the committed study numbers recomputed from the committed records."""
+
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+from scipy.integrate import quad
+
+from icedem import env
+from icedem.ridge import records, rubble
+
+RESULTS = env.ROOT / "input_decks" / "ridge_3d" / "results"
+
+
+def test_force_statistics_closed_form():
+    delta = np.linspace(0.0, 60.0, 61)
+    force = np.where(delta >= 30.0, 2.0 + (-1.0) ** np.arange(61), 0.0)    # 1, 3, 1, 3 ... over 30-60 m
+    mean, std = records.force_statistics(delta, force, (30.0, 60.0))
+    assert mean == pytest.approx((16 * 3 + 15 * 1) / 31)
+    assert std == pytest.approx(force[30:].std(ddof=1))
+    with pytest.raises(ValueError):
+        records.force_statistics(delta, force, (70.0, 80.0))
+
+
+def test_resumed_record_supersedes_what_the_interrupted_sitting_wrote_past_its_checkpoint(tmp_path):
+    """Sitting 1 wrote steps 0-6 and was killed; its checkpoint was at step 4; sitting 2 starts
+    at 4: the record is 0-3 from sitting 1, then 4-8 from sitting 2."""
+    title = "# " + " ".join(records.COLUMNS)
+    one = [f"{s} {0.1 * s} {s} 0 0 0 0 0 0 0" for s in range(7)]
+    two = [f"{s} {0.1 * s} {100 + s} 0 0 0 0 0 0 0" for s in range(4, 9)]
+    (tmp_path / "ridge_force.txt").write_text("\n".join([title] + one + [title] + two) + "\n")
+    rec = records.read_force(tmp_path)
+    assert rec["step"].tolist() == list(range(9))
+    assert rec["F_per_L"].tolist() == [0, 1, 2, 3, 104, 105, 106, 107, 108]
+
+
+def write_dump(path, frames, box_y=5.0):
+    """A LAMMPS text dump, wrapped x y z with image flags: frames [(step, [(id, x, y, z, iy, vx), ...])]."""
+    lines = []
+    for step, atoms in frames:
+        lines += ["ITEM: TIMESTEP", str(step), "ITEM: NUMBER OF ATOMS", str(len(atoms)),
+                  "ITEM: BOX BOUNDS ff pp ff", "-50 50", f"0 {box_y}", "-10 10",
+                  "ITEM: ATOMS id type x y z ix iy iz vx vy vz"]
+        lines += [f"{a[0]} 1 {a[1]} {a[2]} {a[3]} 0 {a[4]} 0 {a[5]} 0 0" for a in atoms]
+    path.write_text("\n".join(lines) + "\n")
+
+
+def test_rest_and_reactivation_counted_exactly(tmp_path):
+    """Four particles at the front, a 1 s frame at v = 0.16 m/s push (δ = 0.16 m a frame), 120
+    frames (δ_max up to 19 m). Known histories:
+    1 rests at frame 10, moves again at 40 and 80 (two cycles), crossing the periodic y boundary
+       in between (wrapped y, image flag +1): its length displacement is the unwrapped one;
+    2 rests at frame 20 for good (no cycle), creeping 0.1 m down below the rest speed;
+    3 rests at frame 100: its trajectory is 3.2 m < 10 m, not counted;
+    4 never rests; 5 starts 30 m behind the front: not tracked."""
+    v, nframes, box_y = 0.16, 121, 5.0
+    frames = []
+    for k in range(nframes):
+        moving1 = k < 10 or 40 <= k < 45 or 80 <= k < 82
+        y1 = 4.9 + (0.2 if k >= 40 else 0.0)                      # unwrapped 5.1 after frame 40
+        iy1 = 1 if y1 >= box_y else 0
+        atoms = [
+            (1, 0.0 + 0.5 * (k >= 40) + 0.3 * (k >= 80), y1 - iy1 * box_y, -1.0, iy1, v if moving1 else 0.0),
+            (2, -1.0, 1.0, -2.0 - 0.1 * (k >= 50), 0, v if k < 20 else 0.0005),
+            (3, -2.0, 2.0, -1.0, 0, v if k < 100 else 0.0),
+            (4, -3.0, 3.0, -1.0, 0, v),
+            (5, -30.0, 1.0, -0.4, 0, v),
+        ]
+        frames.append((k, atoms))
+    write_dump(tmp_path / "ridge.0.lammpstrj", frames, box_y)
+    steps, ids, pos, speed = rubble.read_tracked(tmp_path, timestep=1.0)
+    assert ids.tolist() == [1, 2, 3, 4, 5]
+    assert pos[-1, 0, 1] == pytest.approx(5.1)                    # unwrapped through the image flag
+    delta = v * steps
+    rest = rubble.rest_and_reactivation(delta, pos, speed, track_length=20.0)
+    assert rest["tracked"] == 4
+    assert rest["came_to_rest"] == 3
+    assert rest["long_trajectories"] == 2
+    assert rest["reactivated"] == 1
+    assert rest["reactivated_fraction"] == pytest.approx(0.5)
+    table = {int(row[0]): row for row in rest["table"]}
+    assert table[0][3] == 2 and table[1][3] == 0
+    pushed = v * (120 - 10)
+    assert table[0][4] == pytest.approx(0.8 / pushed)             # dW
+    assert table[0][6] == pytest.approx(0.2 / pushed)             # dL, across the wrap
+    assert table[1][5] == pytest.approx(0.1 / (v * 100))          # dD
+    counts, edges = rest["histograms"]["W"]
+    assert sum(counts) == 2 and edges[1] - edges[0] == pytest.approx(0.01)
+    # restricted to rubble: particle 2 has a broken bond, none moved h/2 off its level, so of
+    # the long trajectories only 2's counts, and it never moved again
+    rubble_only = rubble.rubble_mask(pos, ids, broken_ids=[2, 77], h=0.95)
+    assert rubble_only.tolist() == [False, True, False, False, False]
+    rest = rubble.rest_and_reactivation(delta, pos, speed, track_length=20.0, among=rubble_only)
+    assert (rest["tracked"], rest["came_to_rest"], rest["long_trajectories"], rest["reactivated"]) == (1, 1, 1, 0)
+
+
+def test_rubble_is_what_broke_or_left_the_level_sheet():
+    """Three particles over two frames: one stays level, one sinks 0.6 m (> h/2 = 0.475 m) into
+    the keel, one sinks 0.4 m (level ice bending, not rubble): only the second is rubble."""
+    pos = np.zeros((2, 3, 3))
+    pos[:, :, 2] = -0.39
+    pos[1, 1, 2] -= 0.6
+    pos[1, 2, 2] -= 0.4
+    mask = rubble.rubble_mask(pos, np.array([10, 11, 12]), broken_ids=[], h=0.95)
+    assert mask.tolist() == [False, True, False]
+
+
+def test_pile_geometry_and_potential_energy():
+    """A pile across a 10 m ridge: level ice (columns at the floating height) from x = -10 to 0,
+    and a block of rubble at x = 0-4 m reaching 1.5 m up (top) and 4 m down (bottom). Known sail
+    height, keel depth and width, cross-sections and porosity; the potential energy equals the
+    integral of the net vertical force (weight minus column buoyancy) from floating."""
+    h, rho_i, rho_w, a, L = 0.95, 920.0, 1010.0, 0.95, 10.0
+    r = 0.4
+    m = rho_i * h * a * a
+    z_float = h * (0.5 - rho_i / rho_w)
+    level = [(x, y, z_float) for x in np.arange(-10.0, 0.0, a) for y in np.arange(0.0, L, a)]
+    rubble_z = np.arange(-4.0 + r, 1.5 - r + 1e-9, (5.5 - 2 * r) / 5)       # 6 layers, top 1.5, bottom -4
+    block = [(x, y, z) for x in np.arange(0.2, 4.0, 1.0) for y in np.arange(0.0, L, a) for z in rubble_z]
+    pos = np.array(level + block)
+    radius = np.full(len(pos), r)
+    mass = np.full(len(pos), m)
+    geo = rubble.geometry(pos, radius, mass, L, h, rho_i, rho_w, bin_width=1.0)
+    top_level, bottom_level = h * (1 - rho_i / rho_w), -h * rho_i / rho_w
+    assert geo["sail_height"] == pytest.approx(1.5)
+    assert geo["keel_depth"] == pytest.approx(4.0)
+    assert geo["keel_width"] == pytest.approx(4.0)
+    assert geo["sail_area"] == pytest.approx(4.0 * (1.5 - top_level))
+    assert geo["keel_area"] == pytest.approx(4.0 * (bottom_level + 4.0))
+    n_block = len(block)
+    assert geo["porosity"] == pytest.approx(1 - n_block * m / rho_i / (4.0 * 5.5 * L))
+    # potential energy: 0 at floating, and the integral of the net force elsewhere
+    area = m / (rho_i * h)
+    for z in (-3.0, -0.6, 0.2, 1.2):
+        def net(zz):
+            return m * 9.81 - rho_w * 9.81 * area * min(max(0.5 * h - zz, 0.0), h)
+        expected = quad(net, z_float, z, points=[-0.5 * h, 0.5 * h])[0]
+        assert rubble.column_potential(z, m, h, rho_i, rho_w) == pytest.approx(expected, rel=1e-9, abs=1e-6)
+    assert rubble.column_potential(z_float, m, h, rho_i, rho_w) == pytest.approx(0.0, abs=1e-9)
+
+
+def test_committed_statistics_are_those_of_the_committed_records():
+    """results/summary.json against the committed force records: per-run mean and std of F/L
+    over the stated window, the per-L spread, and the δ each run reached."""
+    summary_file = RESULTS / "summary.json"
+    summary = json.loads(summary_file.read_text())
+    assert summary["runs"], "no committed runs"
+    for run in summary["runs"]:
+        rec = records.read_force(RESULTS / "runs" / run["run"])
+        assert run["delta_reached"] == pytest.approx(rec["delta"][-1])
+        if run.get("mean_F_per_L") is not None:
+            mean, std = records.force_statistics(rec["delta"], rec["F_per_L"], run["window"])
+            assert run["mean_F_per_L"] == pytest.approx(mean, rel=1e-9)
+            assert run["std_F_per_L"] == pytest.approx(std, rel=1e-9)
