@@ -61,15 +61,17 @@ def main(argv=None) -> int:
     study.add_argument("--realisations", type=int, default=0,
                        help="realisations per length (count; default the study's: 3 at 60 m, else 2)")
     study.add_argument("--np", type=int, default=1, help="MPI ranks per run (count, default 1)")
-    study.add_argument("--nice", type=int, default=10, help="nice level of the runs (default 10)")
+    study.add_argument("--nice", type=int, default=10, help="nice level of the runs (-, default 10)")
     study.add_argument("--out", type=Path, default=RESULTS / "runs",
                        help="directory of the runs, one per L and realisation (default results/runs)")
     study.add_argument("--set", nargs=2, action="append", default=[], metavar=("VAR", "VALUE"),
                        help="override a deck variable, e.g. --set mu_r 0.2")
     st = sub.add_parser("status", help="where each run stands (delta reached, wall time, ETA)")
-    st.add_argument("root", type=Path, nargs="?", default=RESULTS / "runs")
+    st.add_argument("root", type=Path, nargs="?", default=RESULTS / "runs",
+                    help="directory of the runs (default results/runs)")
     ana = sub.add_parser("analyse", help="statistics, figures and tables of the runs")
-    ana.add_argument("root", type=Path, nargs="?", default=RESULTS / "runs")
+    ana.add_argument("root", type=Path, nargs="?", default=RESULTS / "runs",
+                     help="directory of the runs (default results/runs)")
     ana.add_argument("--window", type=float, nargs=2, default=(30.0, 60.0), metavar=("LO", "HI"),
                      help="window of ice pushed for the force statistics (m; default 30 60, the study's)")
     ana.add_argument("--figures", type=Path, default=RESULTS, help="where figures and tables go")
