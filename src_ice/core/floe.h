@@ -14,13 +14,17 @@ namespace icedem {
 // k_n = E A / L with A = h_min R_min, L = R_min: k_n = E h_min (Damsgaard et al. 2018, eq. 11)
 inline double floe_normal_stiffness(double E, double h1, double h2) { return E * std::min(h1, h2); }
 
-// F_c = K_Ic min(h1, h2)^(3/2): compressive failure force of a floe contact
+// F_c = K_Ic min(h1, h2)^n: compressive failure force of a floe contact, n = 3/2 by default
 // (Damsgaard, Sergienko & Adcroft 2021, eq. 1: ||f_n + f_t|| <= K_Ic min(h_i, h_j)^(3/2))
-inline double floe_failure_force(double K_Ic, double h1, double h2)
+inline double floe_failure_force(double K_Ic, double h1, double h2, double n = 1.5)
 {
   const double h = std::min(h1, h2);
-  return K_Ic * h * std::sqrt(h);
+  return n == 1.5 ? K_Ic * h * std::sqrt(h) : K_Ic * std::pow(h, n);
 }
+
+// Share of a failed contact's ridged area taken by floe a: the thinner floe (the one that fails,
+// h_min in F_c) supplies the ridged ice; floes of equal thickness share it equally.
+inline double ridge_share_a(double ha, double hb) { return ha < hb ? 1.0 : ha > hb ? 0.0 : 0.5; }
 
 // A = r1^2 acos(x1/r1) - x1 sqrt(r1^2 - x1^2) + (same for 2), x1 = (d^2 + r1^2 - r2^2)/(2d),
 // x2 = d - x1: area of the lens where two discs of radii r1, r2 at distance d overlap
@@ -44,8 +48,8 @@ inline double floe_slip_stress(double rho_w, double rho_i, double g, double h1, 
   return rho_i * g * std::min(h1, h2) * (1.0 - rho_i / rho_w);
 }
 
-// Volume-conserving ridging: a floe that loses plan area dA (half of the overlap growth of a
-// failed contact) shrinks to r'^2 = r^2 - dA/pi and thickens to h' = h r^2/r'^2, so pi r^2 h
+// Volume-conserving ridging: a floe that loses plan area dA (its share of the overlap growth of
+// its failed contacts, ridge_share_a) shrinks to r'^2 = r^2 - dA/pi and thickens to h' = h r^2/r'^2, so pi r^2 h
 // is unchanged. Returns false (and changes nothing) when the area would vanish.
 inline bool ridge_floe(double dA, double &r, double &h)
 {

@@ -11,10 +11,14 @@
 namespace icedem {
 
 // per type pair: E, k_t/k_n, Coulomb mu, compressive failure coefficient K_Ic (0: never fails),
-// damping ratio; and the hydrostatics of the slip surface and the healing time (0: none)
+// damping ratio; and the hydrostatics of the slip surface and the healing time (0: none);
+// the failure law F_c = K_Ic width h_min^fail_exp (width 1: K_Ic is a whole-contact coefficient);
+// soften: a failed contact becomes the weak slip surface (false: it stays plastic at F_c)
 struct FloeCoeff {
   double E = 0.0, ktr = 0.0, mu = 0.0, K_Ic = 0.0, zeta = 0.0;
   double rho_w = 0.0, rho_i = 0.0, g = 0.0, heal_tau = 0.0;
+  double width = 1.0, fail_exp = 1.5;
+  bool soften = true;
 };
 
 // one touching pair: unit normal (b to a), centre distance, radii, overlap, thicknesses,
@@ -39,14 +43,16 @@ struct FloeForces {
   Vec3 f;                       // force on a (-f on b)
   double tz_a = 0.0, tz_b = 0.0;    // torques about z on a and on b
   double fn = 0.0, energy = 0.0;
-  double area_growth = 0.0;     // growth of a failed contact's overlap area this step (ridging)
+  double ridge_a = 0.0, ridge_b = 0.0;    // plan area a and b ridge this step (their shares of
+                                          // the failed contact's overlap growth)
   bool failed = false, sliding = false;    // the state after this evaluation
 };
 
 // The floe contact (Damsgaard, Sergienko & Adcroft 2021): elastic, k_n = E h_min, with Coulomb
-// friction, until ||f_n + f_t|| >= K_Ic h_min^(3/2); from then on a slip surface whose normal
-// force is capped at sigma_n A_overlap (sigma_n the hydrostatic stress of the thinner floe),
-// healing back towards the intact strength over heal_tau. With advance the history moves on by
+// friction, until ||f_n + f_t|| >= F_c = K_Ic width h_min^n; from then on a slip surface whose
+// normal force is capped at sigma_n A_overlap (sigma_n the hydrostatic stress of the thinner
+// floe), healing back towards the intact strength over heal_tau; without softening the cap
+// stays F_c (perfectly plastic at the failure force). The thinner floe ridges the overlap growth. With advance the history moves on by
 // dt; without it is only read (the setup of a run, single()).
 template <bool FRICTION, bool RIDGE, bool HEAL>
 inline FloeForces floe_contact(const FloeCoeff &c, const FloePair &p, FloeHistory &h, double dt,
@@ -59,7 +65,7 @@ inline FloeForces floe_contact(const FloeCoeff &c, const FloePair &p, FloeHistor
   bool failed = h.failed;
   const bool failed_before = h.failed;
   double delta_p = h.delta_p, area_prev = h.area, tfail = h.tfail;
-  const double ffail = c.K_Ic > 0.0 ? floe_failure_force(c.K_Ic, p.ha, p.hb) : DBL_MAX;
+  const double ffail = c.K_Ic > 0.0 ? floe_failure_force(c.K_Ic * c.width, p.ha, p.hb, c.fail_exp) : DBL_MAX;
 
   Vec3 xi, vt;
   double kt = 0.0, gt = 0.0;
@@ -99,7 +105,7 @@ inline FloeForces floe_contact(const FloeCoeff &c, const FloePair &p, FloeHistor
   }
   if (failed) {
     if (!RIDGE || area == 0.0) area = disc_overlap_area(p.ra, p.rb, p.r);
-    const double fslip = floe_slip_stress(c.rho_w, c.rho_i, c.g, p.ha, p.hb) * area;
+    const double fslip = c.soften ? floe_slip_stress(c.rho_w, c.rho_i, c.g, p.ha, p.hb) * area : ffail;
     double fcap = fslip;
     double phi = 0.0;
     if (HEAL) {
@@ -115,7 +121,11 @@ inline FloeForces floe_contact(const FloeCoeff &c, const FloePair &p, FloeHistor
     if (FRICTION) ft = coulomb_friction(xi, vt, kt, gt, c.mu, fn, out.sliding);
     if (RIDGE) {
       const double grow = area - area_prev;
-      if (advance && grow > 0.0) out.area_growth = grow;
+      if (advance && grow > 0.0) {
+        const double share = ridge_share_a(p.ha, p.hb);
+        out.ridge_a = share * grow;
+        out.ridge_b = grow - out.ridge_a;
+      }
       area_prev = area;
     }
     if (HEAL && advance && phi >= 1.0) failed = false;    // healed: intact again, elastic from the current offset

@@ -61,6 +61,16 @@ void PairIceFloe::settings(int narg, char **arg)
       (key == "rho_w" ? rho_w : key == "rho_i" ? rho_i : gravity) = val;
     } else if (key == "ridging") {
       ridging = IceInput::logical(lmp, "Pair style ice/floe", "keyword ridging", arg[iarg + 1]);
+    } else if (key == "soften") {
+      soften = IceInput::logical(lmp, "Pair style ice/floe", "keyword soften", arg[iarg + 1]);
+    } else if (key == "exponent") {
+      fail_exp = IceInput::number(lmp, "Pair style ice/floe", "failure exponent", arg[iarg + 1]);
+      if (!(fail_exp > 0.0))
+        error->all(FLERR, "Pair style ice/floe: failure exponent must be > 0, got {}", fail_exp);
+    } else if (key == "width") {
+      width = IceInput::number(lmp, "Pair style ice/floe", "contact width", arg[iarg + 1]);
+      if (!(width > 0.0))
+        error->all(FLERR, "Pair style ice/floe: contact width must be > 0 m, got {}", width);
     } else if (key == "heal") {
       heal_tau = IceInput::number(lmp, "Pair style ice/floe", "heal time tau", arg[iarg + 1]);
       if (heal_tau < 0.0)
@@ -68,8 +78,8 @@ void PairIceFloe::settings(int narg, char **arg)
                    heal_tau);
     } else {
       error->all(FLERR,
-                 "Pair style ice/floe: unknown keyword '{}' (expected rho_w, rho_i, g, ridging, heal, "
-                 "maxpartner or dtcheck)",
+                 "Pair style ice/floe: unknown keyword '{}' (expected rho_w, rho_i, g, ridging, soften, "
+                 "exponent, width, heal, maxpartner or dtcheck)",
                  key);
     }
     iarg += 2;
@@ -149,9 +159,10 @@ double PairIceFloe::stiffness_bound(int i, int j)
   return std::min(maxthick[i], maxthick[j]);
 }
 
-// An intact contact carries less than K_Ic h^(3/2) with k_n = E h, h = min(h_i, h_j), so it
-// overlaps by less than K_Ic sqrt(h) / E; the bound is twice that over the smallest radius of the
-// two types (at most the geometric bound; the bound alone where K_Ic = 0). With healing, a healed contact keeps the overlap it
+// An intact contact carries less than F_c = K_Ic w h^n with k_n = E h, h = min(h_i, h_j), so it
+// overlaps by less than K_Ic w h^(n-1) / E, largest at the thickest h for n >= 1; the bound is
+// twice that over the smallest radius of the two types (at most the geometric bound; the bound
+// alone where K_Ic = 0 or n < 1). With healing, a healed contact keeps the overlap it
 // failed at as its offset, so no bound is promised (0). Collective: reduces the radii.
 void PairIceFloe::fill_overlap_bound()
 {
@@ -170,8 +181,9 @@ void PairIceFloe::fill_overlap_bound()
       const double r = std::min(-rmin[i], -rmin[j]);
       const double h = maxthick ? std::min(maxthick[i], maxthick[j]) : 0.0;
       if (heal_tau > 0.0) b = 0.0;
-      else if (strength[lo][hi] > 0.0 && E[lo][hi] > 0.0 && r > 0.0 && h > 0.0)
-        b = std::min(b, 2.0 * strength[lo][hi] * std::sqrt(h) / (E[lo][hi] * r));
+      else if (strength[lo][hi] > 0.0 && E[lo][hi] > 0.0 && r > 0.0 && h > 0.0 && fail_exp >= 1.0)
+        b = std::min(b, 2.0 * icedem::floe_failure_force(strength[lo][hi] * width, h, h, fail_exp) /
+                            (E[lo][hi] * h * r));
     }
   delete[] loc;
   delete[] rmin;
@@ -253,15 +265,16 @@ template <int FRICTION, int RIDGE, int HEAL, int BONDS> void PairIceFloe::eval_f
       p.wb = omega[b][2];
     }
     p.meff = icedem::effective_mass(rmass[a], rmass[b]);
-    const icedem::FloeCoeff law{c.E, c.ktr, c.mu, c.K_Ic, c.zeta, rho_w, rho_i, gravity, tau};
+    const icedem::FloeCoeff law{c.E, c.ktr, c.mu, c.K_Ic, c.zeta, rho_w, rho_i, gravity, tau,
+                                width, fail_exp, soften != 0};
 
     double *hi = t.hi;
     icedem::FloeHistory h{Vec3{hi[F_XI0], hi[F_XI1], 0.0}, hi[F_DELTA_P], hi[F_FAILED] != 0.0,
                           hi[F_AREA], hi[F_TFAIL]};
     const icedem::FloeForces out = icedem::floe_contact<FRICTION, RIDGE, HEAL>(law, p, h, dt, update_history);
-    if (RIDGE && out.area_growth > 0.0) {
-      dA[t.i] += 0.5 * out.area_growth;
-      if (t.j < nlocal) dA[t.j] += 0.5 * out.area_growth;
+    if (RIDGE && out.ridge_a + out.ridge_b > 0.0) {    // each floe its share: the thinner one ridges
+      dA[t.i] += t.i == a ? out.ridge_a : out.ridge_b;
+      if (t.j < nlocal) dA[t.j] += t.j == a ? out.ridge_a : out.ridge_b;
     }
     if (update_history)
       for (double *hs : {t.hi, t.hj}) {
@@ -332,7 +345,8 @@ double PairIceFloe::single(int i, int j, int itype, int jtype, double rsq, doubl
   icedem::FloeHistory hist;
   if (h) hist = icedem::FloeHistory{Vec3{h[F_XI0], h[F_XI1], 0.0}, h[F_DELTA_P], h[F_FAILED] != 0.0,
                                     h[F_AREA], h[F_TFAIL]};
-  const icedem::FloeCoeff law{c.E, c.ktr, c.mu, c.K_Ic, c.zeta, rho_w, rho_i, gravity, heal_tau};
+  const icedem::FloeCoeff law{c.E, c.ktr, c.mu, c.K_Ic, c.zeta, rho_w, rho_i, gravity, heal_tau,
+                              width, fail_exp, soften != 0};
   const icedem::FloeForces out = floe_law(law_features, law, p, hist);
   fforce = out.fn / p.r;
   svector[0] = out.fn;
@@ -351,27 +365,31 @@ void PairIceFloe::write_restart_settings(FILE *fp)
   fwrite(&maxpartner, sizeof(int), 1, fp);
   fwrite(&dtcheck, sizeof(int), 1, fp);
   fwrite(&ridging, sizeof(int), 1, fp);
-  const double vals[4] = {rho_w, rho_i, gravity, heal_tau};
-  fwrite(vals, sizeof(double), 4, fp);
+  fwrite(&soften, sizeof(int), 1, fp);
+  const double vals[6] = {rho_w, rho_i, gravity, heal_tau, width, fail_exp};
+  fwrite(vals, sizeof(double), 6, fp);
 }
 
 void PairIceFloe::read_restart_settings(FILE *fp)
 {
-  int ivals[3];
-  double vals[4];
+  int ivals[4];
+  double vals[6];
   if (comm->me == 0) {
-    utils::sfread(FLERR, ivals, sizeof(int), 3, fp, nullptr, error);
-    utils::sfread(FLERR, vals, sizeof(double), 4, fp, nullptr, error);
+    utils::sfread(FLERR, ivals, sizeof(int), 4, fp, nullptr, error);
+    utils::sfread(FLERR, vals, sizeof(double), 6, fp, nullptr, error);
   }
-  MPI_Bcast(ivals, 3, MPI_INT, 0, world);
-  MPI_Bcast(vals, 4, MPI_DOUBLE, 0, world);
+  MPI_Bcast(ivals, 4, MPI_INT, 0, world);
+  MPI_Bcast(vals, 6, MPI_DOUBLE, 0, world);
   maxpartner = ivals[0];
   dtcheck = ivals[1];
   ridging = ivals[2];
+  soften = ivals[3];
   rho_w = vals[0];
   rho_i = vals[1];
   gravity = vals[2];
   heal_tau = vals[3];
+  width = vals[4];
+  fail_exp = vals[5];
 }
 
 double PairIceFloe::memory_usage()

@@ -2,13 +2,15 @@
    IceDEM: pair_style ice/floe, the floe-scale ridging contact
    (Damsgaard, Sergienko & Adcroft 2021).
 
-   pair_style ice/floe rho_w V rho_i V g V [ridging yes|no] [heal tau]
-                       [maxpartner N] [dtcheck yes|no]
-   pair_coeff I J E nu mu K_Ic zeta
+   pair_style ice/floe rho_w V rho_i V g V [ridging yes|no] [soften yes|no]
+                       [exponent n] [width W] [heal tau] [maxpartner N]
+                       [dtcheck yes|no]
+   pair_coeff I J E nu mu K_Ic zeta          (K_Ic = 0: the pair never fails)
 
    2D plan-view discs of thickness d_thickness (fix property/atom). Elastic
-   with Coulomb friction until ||f_n + f_t|| >= K_Ic min(h_i,h_j)^(3/2), then
-   a slip surface loaded by the hydrostatic stress over the overlap area.
+   with Coulomb friction until ||f_n + f_t|| >= K_Ic W min(h_i,h_j)^n, then
+   a slip surface loaded by the hydrostatic stress over the overlap area
+   (soften no: plastic at the failure force).
    See docs/pair_ice_floe.md.
 ------------------------------------------------------------------------- */
 
@@ -42,6 +44,9 @@ class PairIceFloe : public PairIceBase {
  protected:
   double rho_w = -1.0, rho_i = -1.0, gravity = -1.0;
   int ridging = 0;
+  int soften = 1;          // failed contacts weaken to the slip surface (0: plastic at F_c)
+  double fail_exp = 1.5;   // F_c = K_Ic width h_min^fail_exp
+  double width = 1.0;      // contact width (m) K_Ic is per metre of; 1: whole-contact K_Ic
   double heal_tau = 0.0;
 
   int thickness_index = -1;

@@ -57,6 +57,13 @@ TEST(FloeLaw, OverlapAreaMatchesNumericalIntegration)
   EXPECT_NEAR(disc_overlap_area(r1, r2, d), area, 1e-5);
 }
 
+TEST(FloeLaw, ThinnerFloeTakesTheRidgedArea)
+{
+  EXPECT_EQ(ridge_share_a(0.5, 2.0), 1.0);
+  EXPECT_EQ(ridge_share_a(2.0, 0.5), 0.0);
+  EXPECT_EQ(ridge_share_a(1.0, 1.0), 0.5);
+}
+
 TEST(FloeLaw, SlipStressIsFreeboardWeight)
 {
   // rho_i g h (1 - rho_i/rho_w) for the thinner floe

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
 
 using namespace icedem;
 
@@ -72,8 +73,60 @@ TEST(FloeContact, FailedContactGrowsItsRidgedArea)
   ASSERT_TRUE(h.failed);
   const double a0 = h.area;
   const auto out = floe_contact<false, true, false>(coeff(1.0), pair(98.9), h, 0.01, true);
-  EXPECT_NEAR(out.area_growth, disc_overlap_area(50, 50, 98.9) - a0, 1e-9);
+  // the thinner floe a (h = 1 m against 2 m) is the one that fails: it ridges all the growth
+  EXPECT_NEAR(out.ridge_a, disc_overlap_area(50, 50, 98.9) - a0, 1e-9);
+  EXPECT_EQ(out.ridge_b, 0.0);
   EXPECT_NEAR(h.area, disc_overlap_area(50, 50, 98.9), 1e-9);
+}
+
+TEST(FloeContact, ThinnerFloeRidgesWhicheverSideItIsOn)
+{
+  for (const auto &hab : {std::pair<double, double>{3.0, 0.5}, {1.0, 1.0}}) {
+    FloeHistory h;
+    floe_contact<false, true, false>(coeff(1.0), pair(99.0, hab.first, hab.second), h, 0.01, true);
+    const auto out = floe_contact<false, true, false>(coeff(1.0), pair(98.9, hab.first, hab.second), h, 0.01, true);
+    const double grow = disc_overlap_area(50, 50, 98.9) - disc_overlap_area(50, 50, 99.0);
+    const double share_a = hab.first < hab.second ? 1.0 : hab.first > hab.second ? 0.0 : 0.5;
+    EXPECT_NEAR(out.ridge_a, share_a * grow, 1e-9);
+    EXPECT_NEAR(out.ridge_a + out.ridge_b, grow, 1e-9);    // all the growth is ridged, once
+  }
+}
+
+TEST(FloeContact, WidthAndExponentSetTheFailureForce)
+{
+  // F_c = K_Ic w h_min^n: K_Ic = 1e5 N m^-(1+n) per metre of width, w = 3 m, h_min = 2 m, n = 1
+  // gives 6e5 N, reached at an overlap of F_c / (E h_min) = 3e-4 m
+  FloeCoeff c = coeff(1e5);
+  c.width = 3.0;
+  c.fail_exp = 1.0;
+  FloeHistory below, above;
+  EXPECT_FALSE((floe_contact<false, false, false>(c, pair(100.0 - 0.99 * 3e-4, 2.0, 4.0), below, 0.01,
+                                                   true).failed));
+  EXPECT_TRUE((floe_contact<false, false, false>(c, pair(100.0 - 1.01 * 3e-4, 2.0, 4.0), above, 0.01,
+                                                  true).failed));
+  EXPECT_NEAR(floe_failure_force(1e5, 2.0, 4.0, 1.5), 1e5 * std::pow(2.0, 1.5), 1e-9);
+}
+
+TEST(FloeContact, WithoutSofteningAFailedContactStaysPlasticAtTheFailureForce)
+{
+  FloeCoeff c = coeff(1e5);    // F_c = 1e5 N at h_min = 1 m
+  c.soften = false;
+  FloeHistory h;
+  const auto fail = floe_contact<false, true, false>(c, pair(100.0 - 2e-4), h, 0.01, true);
+  ASSERT_TRUE(fail.failed);
+  EXPECT_NEAR(fail.fn, 1e5, 1e-9 * 1e5);    // capped at F_c, not dropped to the slip stress
+  const auto on = floe_contact<false, true, false>(c, pair(100.0 - 0.1), h, 0.01, true);
+  EXPECT_NEAR(on.fn, 1e5, 1e-9 * 1e5);    // pushed further: still F_c, the offset grows
+  EXPECT_GT(on.ridge_a, 0.0);              // and the thinner floe ridges
+  EXPECT_NEAR(h.delta_p, 0.1 - 1e5 / 1e9, 1e-12);
+}
+
+TEST(FloeContact, ZeroToughnessNeverFails)
+{
+  FloeHistory h;
+  const auto out = floe_contact<true, true, false>(coeff(0.0), pair(90.0), h, 0.01, true);
+  EXPECT_FALSE(out.failed);
+  EXPECT_NEAR(out.fn, 1e9 * 10.0, 1e-6);
 }
 
 TEST(FloeContact, HealsBackToIntactAfterTau)

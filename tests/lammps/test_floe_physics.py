@@ -87,6 +87,61 @@ run 0
     assert abs(v1 / v0 - 1.0) < 1e-10
 
 
+def test_thinner_floe_supplies_the_ridged_ice(lmp):
+    """A thin floe (0.5 m) pressed between two thick ones (2 m): it alone turns the overlap growth
+    into thickness; the thick floes keep their radius and thickness exactly; volume is conserved."""
+    thick = (2.0, 0.5, 2.0)
+    lmp.commands_string(header(dimension=2, boundary="f f p", box="-300 300 -300 300 -1 1") + f"""
+fix th all property/atom d_thickness ghost yes
+create_atoms 1 single -100.0 0 0
+create_atoms 1 single 0 0 0
+create_atoms 1 single 100.0 0 0
+set type 1 diameter {2 * R}
+""" + "".join(f"set atom {i + 1} d_thickness {h}\nset atom {i + 1} mass {RHO_I * math.pi * R * R * h}\n"
+              for i, h in enumerate(thick)) + f"""
+group left id 1
+group right id 3
+pair_style ice/floe rho_w {RHO_W} rho_i {RHO_I} g {G} ridging yes
+pair_coeff 1 1 {E} {NU} {MU} 1e4 {ZETA}
+neighbor 1 bin
+fix 1 all nve/sphere disc
+fix ml left move linear 0.5 0 0
+fix mr right move linear -0.5 0 0
+timestep {DT}
+compute p all pair ice/floe
+run 0
+""")
+    r0 = lmp.numpy.extract_atom("radius")[:3].copy()
+    t0 = lmp.numpy.extract_atom("d_thickness")[:3].copy()
+    lmp.command("run 2000")
+    r1 = lmp.numpy.extract_atom("radius")[:3]
+    t1 = lmp.numpy.extract_atom("d_thickness")[:3]
+    assert lmp.extract_compute("p", 0, 1)[1] == 2, "the contacts did not fail"
+    assert t1[1] > 1.05 * t0[1] and r1[1] < r0[1]
+    assert t1[1] < 2.0, "the middle floe became the thicker one: the test no longer isolates the rule"
+    assert np.all(r1[[0, 2]] == r0[[0, 2]]) and np.all(t1[[0, 2]] == t0[[0, 2]])
+    v0, v1 = np.sum(math.pi * r0 ** 2 * t0), np.sum(math.pi * r1 ** 2 * t1)
+    assert abs(v1 / v0 - 1.0) < 1e-10
+
+
+def test_width_exponent_and_no_softening(lmp):
+    """'width 3 exponent 1 soften no': the contact fails at F_c = K_Ic * 3 m * h (within one step's
+    force increment) and then stays on F_c, perfectly plastic, instead of weakening."""
+    h, w = 1.5, 3.0
+    fc = K_IC * w * h
+    kn = E * h
+    gap = 0.001
+    lmp.commands_string(floe_deck(h, 2 * R + gap, pair_args=f"width {w} exponent 1.0 soften no")
+                        + "run 0\n")
+    rows = push(lmp, int((fc / kn + gap) / V / DT) + 300)
+    fmag = np.hypot(rows[:, 0], rows[:, 1])
+    k = int(np.argmax(rows[:, 4] > 0))
+    assert rows[k, 4] == 1 and np.all(rows[k:, 4] == 1)
+    assert fc - 1.01 * kn * V * DT - 1e-9 * fc < fmag[:k].max() < fc
+    # on the cap from the failing step on: the force is F_c to round-off, far above the slip stress
+    assert np.all(np.abs(fmag[k:] - fc) < 1e-9 * fc)
+
+
 def test_healing_restores_the_intact_contact(lmp):
     """'heal tau': a failed contact held still is intact again after tau, not before."""
     h, tau = 1.0, 5.0

@@ -146,16 +146,18 @@ def _floe_state(lmp):
     return np.hstack([_positions(lmp), radius[:, None]])
 
 
-def test_floe_keywords_survive_restart(make_lmp, tmp_path):
+@pytest.mark.parametrize("args", [FLOE_ARGS, FLOE_ARGS.replace("heal 2.0", "soften no width 0.1 exponent 1.2")])
+def test_floe_keywords_survive_restart(make_lmp, tmp_path, args):
     """100 steps, restart, 100 steps equal 200 steps straight, with the contact failed before
-    the restart; with the defaults of ridging and heal instead the run differs by far."""
+    the restart; with the defaults of ridging, heal (and soften, width, exponent) instead the run
+    differs by far."""
     straight = make_lmp()
-    straight.commands_string(_floes(FLOE_ARGS) + "run 200\n")
+    straight.commands_string(_floes(args) + "run 200\n")
     ref = _floe_state(straight)
 
     restart = tmp_path / "floes.restart"
     first = make_lmp()
-    first.commands_string(_floes(FLOE_ARGS) + f"run 100\nwrite_restart {restart}\n")
+    first.commands_string(_floes(args) + f"run 100\nwrite_restart {restart}\n")
     assert first.extract_compute("p", 0, 1)[1] == 1.0, "the contact must have failed before the restart"
     second = make_lmp()
     second.commands_string(f"newton off\nread_restart {restart}\ncomm_modify vel yes\n"
