@@ -1,18 +1,22 @@
-"""Floe-scale deck driver: K_Ic from the sweep's parameter file, weakening on and off.
+"""Floe-scale study: does weakening after compressive failure localise ridging?
 
-``python -m icedem.floe_scale [--params kic_params.json] [--out DIR] [--var NAME=VALUE]``
+``python -m icedem.floe_scale [--params kic_params.json | --kic K] [--seeds 1 2 3 4 5]
+[--widths 0.3 1 3 10] [--out DIR] [--field KEY=VALUE] [--var NAME=VALUE]``
+``python -m icedem.floe_scale --overlaps RUNDIR ...`` (intact-contact overlaps of finished runs)
 
-Reads K_Ic from the parameter file written by ``python -m icedem.sweep`` (default: the
-committed input_decks/two_floe_2d/results/full/kic_params.json; ``--kic`` overrides, and
-without either the deck's documented default 1.0e6 N m^-5/2 is used), checks it, then runs
-input_decks/floe_scale_2d/in.floe_scale_2d twice, with weakening on and off, and writes
-stress_strain.png and localisation.json. A missing or malformed parameter file stops with a
-clear message before any run.
+Per seed: one irregular field (``icedem.floe_scale_field``, the same on any number of ranks);
+the no-failure control once, and at each contact width W = factor x W0 the run with weakening
+and the control with failure but no softening. Per run the intact contacts' overlaps (a
+control above the bound is not valid) and the localisation measures of
+``icedem.analysis.localisation``; over the seeds the decision rule of the deck's README.
+Writes ``runs.csv`` (one row per run and strain window), ``decision.json`` and the figures.
+A run whose ``summary.txt`` exists is not run again (resume after an interruption).
 """
 
 from __future__ import annotations
 
 import argparse
+import csv
 import json
 import sys
 import time
@@ -21,16 +25,20 @@ from pathlib import Path
 import numpy as np
 
 from icedem import deck, env
-from icedem.analysis import field
+from icedem import floe_scale_field as fsf
 from icedem.analysis import fit as fitmod
-from icedem.plotting import pyplot, save_figure
+from icedem.analysis import localisation as loc
 
 DECK = deck.path("floe_scale_2d")
 DEFAULT_PARAMS = env.ROOT / "input_decks" / "two_floe_2d" / "results" / "full" / "kic_params.json"
-DEFAULT_KIC = 1.0e6
-#: Wall stress (N/m) taken as the onset of jamming: 10 kN/m, above the rattling of a loose
-#: field (~1 kN/m, the weakened slip stress) and far below the jammed elastic field (~MN/m).
+DEFAULT_KIC = 8.9e5
+#: Wall stress (N/m) taken as the onset of jamming of the no-failure control: 10 kN/m, above
+#: the loose field's rattling (~1-4 kN/m) and far below the jammed elastic field (~MN/m).
 JAM_STRESS = 1.0e4
+#: Largest overlap of an intact contact, over the smaller radius, of a valid run.
+OVERLAP_BOUND = 0.05
+FAILURES = ("weaken", "cap", "none")
+MEASURES = tuple(loc.DIRECTION)
 
 
 def total_volume(radius, thickness) -> float:
@@ -50,8 +58,13 @@ def resolve_kic(params_path=None, kic=None) -> float:
     return DEFAULT_KIC
 
 
-def run(out, variables: dict, nprocs: int = 1) -> Path:
-    return deck.run(DECK, out, variables, nprocs).workdir
+def chord_width(kic, E, spec: fsf.FieldSpec) -> float:
+    """W0 = 8 R* K_Ic sqrt(h)/E: the chord 2 sqrt(2 R* delta_f) of the contact lens at failure,
+    delta_f = F_c/(E h) with F_c = K_Ic W0 h^(3/2) (W0 the chord itself), for the mean pair:
+    R* = r_mean/2, h = E[min(h_i, h_j)] = h_min + (h_max - h_min)/3 (two uniform thicknesses)."""
+    r_mean = 0.5 * (spec.rmin + spec.rmax)
+    h = spec.hmin + (spec.hmax - spec.hmin) / 3.0
+    return 8.0 * (0.5 * r_mean) * kic * np.sqrt(h) / E
 
 
 def read_record(path) -> dict:
@@ -60,20 +73,17 @@ def read_record(path) -> dict:
     return rr(path)
 
 
-def read_local_dump(path):
-    """Frames of the contacts dump: list of (step, array [n, 4] of tag_i tag_j failed fn)."""
-    frames = []
-    with open(path) as fh:
-        lines = iter(fh)
-        for line in lines:
-            if line.startswith("ITEM: TIMESTEP"):
-                step = int(next(lines))
-            elif line.startswith("ITEM: NUMBER OF ENTRIES"):
-                n = int(next(lines))
-            elif line.startswith("ITEM: ENTRIES"):
-                rows = [next(lines).split() for _ in range(n)]
-                frames.append((step, np.array(rows, dtype=float).reshape(n, 4)))
-    return frames
+def run(out, variables: dict, nprocs: int = 1) -> Path:
+    return deck.run(DECK, out, variables, nprocs).workdir
+
+
+def run_once(wd: Path, variables: dict, nprocs: int) -> float:
+    """Run the deck in ``wd`` unless its summary exists; the wall time (0 when skipped)."""
+    if (wd / "summary.txt").exists():
+        return 0.0
+    t0 = time.time()
+    run(wd, variables, nprocs)
+    return time.time() - t0
 
 
 def jamming_step(record, level: float = JAM_STRESS) -> int:
@@ -82,212 +92,301 @@ def jamming_step(record, level: float = JAM_STRESS) -> int:
     return int(record["step"][above[0]]) if len(above) else int(record["step"][-1])
 
 
-def analyse_run(wd: Path, bands: int = 10, from_step: int = 0) -> dict:
-    """Localisation, failed contacts and thickness change of one floe-scale run.
-
-    The strain is that of the displacement from the frame at ``from_step`` (e.g. the jamming
-    step, so the loose packing's compaction does not count) to the last frame.
-    """
-    from icedem.analysis import readers
-
-    frames = list(readers.frames(readers.universe(wd / "dump.lammpstrj", wd / "initial.data")))
-    steps = np.array([f["step"] for f in frames])
-    k0 = int(np.nonzero(steps >= from_step)[0][0]) if np.any(steps >= from_step) else 0
-    k0 = min(k0, len(frames) - 2)
-    first, last = frames[k0], frames[-1]
-    initial = frames[0]
-    floes = first["type"] == 1 if "type" in first else np.ones(len(first["xy"]), bool)
-    y0 = first["xy"][floes, 1]
-    dy = last["xy"][floes, 1] - y0
-    failed_xy = np.zeros((0, 2))
-    contacts = read_local_dump(wd / "contacts.dump")
-    if contacts:
-        ids = last["ids"]
-        pos = {int(t): k for k, t in enumerate(ids)}
-        arr = contacts[-1][1]
-        fail = arr[arr[:, 2] > 0.5]
-        xy = last["xy"]
-        span = xy[:, 0].max() - xy[:, 0].min()
-        pts = [0.5 * (xy[pos[int(a)]] + xy[pos[int(b)]]) for a, b in fail[:, :2]
-               if int(a) in pos and int(b) in pos
-               and abs(xy[pos[int(a)], 0] - xy[pos[int(b)], 0]) < 0.5 * span]  # not across x
-        failed_xy = np.array(pts).reshape(-1, 2)
-    res = field.localisation(y0, dy, bands)
-    centres, strain, idx = field.band_strain(y0, dy, bands)
-    k = int(np.nanargmax(strain))
-    edges = np.linspace(y0.min(), y0.max(), bands + 1)
-    if len(failed_xy):
-        # the band in its final position: the most deformed band's floes, where they are now
-        yk = last["xy"][floes, 1][idx == k]
-        inband = (failed_xy[:, 1] >= yk.min()) & (failed_xy[:, 1] <= yk.max())
-        res["failed_fraction_in_band"] = float(inband.mean())
-    res["band_fraction"] = 1.0 / bands
-    res["nfailed_final"] = int(len(failed_xy))
-    res["from_step"] = int(first["step"])
-    th0, th1 = initial.get("d_thickness"), last.get("d_thickness")
-    if th0 is not None:
-        res["thickness_mean_before"] = float(np.mean(th0[floes]))
-        res["thickness_mean_after"] = float(np.mean(th1[floes]))
-        r0, r1 = initial["radius"][floes], last["radius"][floes]
-        v0, v1 = total_volume(r0, th0[floes]), total_volume(r1, th1[floes])
-        res["volume_rel_change_from_dump"] = float(v1 / v0 - 1.0)
-    res["_frames"] = (first, last, floes, failed_xy, initial)
-    return res
+def overlap_history(frames, contacts) -> np.ndarray:
+    """Per dump frame: step, mean and largest overlap of intact contacts over the smaller radius."""
+    rows = []
+    for fm in frames:
+        rad = dict(zip(fm["id"].tolist(), fm["radius"].tolist()))
+        ov = loc.intact_overlaps(contacts.get(fm["step"]), np.vectorize(lambda t: rad[int(t)]))
+        rows.append((fm["step"], ov.mean() if len(ov) else 0.0, ov.max() if len(ov) else 0.0))
+    return np.array(rows)
 
 
-def plot_field(results: dict, out: Path) -> list:
+def frame_at(frames, step):
+    k = int(np.searchsorted([f["step"] for f in frames], step))
+    return frames[min(k, len(frames) - 1)]
+
+
+def analyse_seed(sdir: Path, widths, rng) -> list:
+    """Rows of runs.csv for one seed: each run over window B (jamming to the end) and window A
+    (jamming to the last frame where the no-failure control is valid)."""
+    data = {}
+    for wd in sorted(sdir.glob("*/summary.txt")):
+        wd = wd.parent
+        data[wd.name] = {"frames": loc.read_dump(wd / "dump.lammpstrj"),
+                         "contacts": loc.read_contacts(wd / "contacts.dump"),
+                         "record": read_record(wd / "record.dat")}
+        data[wd.name]["overlap"] = overlap_history(data[wd.name]["frames"], data[wd.name]["contacts"])
+    none = data["none"]
+    jam = jamming_step(none["record"])
+    ov = none["overlap"]
+    valid = ov[:, 2] <= OVERLAP_BOUND
+    end_a = int(ov[np.nonzero(valid)[0][-1], 0]) if valid.any() else jam
+    end_a = max(end_a, int(frame_at(none["frames"], jam)["step"]))
+    rows = []
+    for name, d in data.items():
+        failure, _, wf = name.partition("_w")
+        frames, rec = d["frames"], d["record"]
+        for window, end in (("A", end_a), ("B", int(frames[-1]["step"]))):
+            ref, last = frame_at(frames, jam), frame_at(frames, end)
+            if last["step"] <= ref["step"]:
+                continue
+            m = loc.measures(ref, last, frames[0], d["contacts"].get(last["step"]), rng)
+            o = d["overlap"][(d["overlap"][:, 0] >= 0) & (d["overlap"][:, 0] <= last["step"])]
+            k = int(np.searchsorted(rec["step"], last["step"]))
+            row = {"seed": int(sdir.name[4:]), "failure": failure,
+                   "width_factor": float(wf) if wf else float("nan"), "window": window,
+                   "strain_from": float(np.interp(ref["step"], rec["step"], rec["strain"])),
+                   "strain_to": float(np.interp(last["step"], rec["step"], rec["strain"])),
+                   "intact_overlap_mean": float(o[:, 1].max()), "intact_overlap_max": float(o[:, 2].max()),
+                   "stress_N_per_m": float(rec["stress_N_per_m"][min(k, len(rec["step"]) - 1)]),
+                   "max_abs_dvol_rel": float(np.max(np.abs(rec["dvol_rel"])))}
+            row["valid"] = int(row["intact_overlap_max"] <= OVERLAP_BOUND)
+            row.update({k2: v for k2, v in m.items() if not k2.startswith("_")})
+            rows.append(row)
+    # the no-failure control does not depend on the width: one row per window, at every width
+    out = []
+    for r in rows:
+        if r["failure"] == "none":
+            out += [dict(r, width_factor=w) for w in widths]
+        else:
+            out.append(r)
+    return out
+
+
+COLUMNS = ("seed", "failure", "width_factor", "window", "strain_from", "strain_to",
+           "intact_overlap_mean", "intact_overlap_max", "valid", "stress_N_per_m",
+           "max_abs_dvol_rel", "nfailed", "ridged_volume_m3") + \
+    tuple(c for m in MEASURES for c in (m, m + "_z") if not m.endswith("share")) + \
+    ("d2min_top10_share", "ridge_top10_share")
+
+
+def write_csv(rows, path):
+    with open(path, "w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=COLUMNS, extrasaction="ignore")
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: ("" if r.get(k) is None else r.get(k)) for k in COLUMNS})
+
+
+def read_csv(path) -> list:
+    rows = []
+    with open(path) as fh:
+        for r in csv.DictReader(fh):
+            row = {}
+            for k, v in r.items():
+                if k in ("failure", "window"):
+                    row[k] = v
+                elif v == "":
+                    row[k] = None
+                else:
+                    row[k] = float(v)
+            rows.append(row)
+    return rows
+
+
+def decision(rows) -> dict:
+    """The README's rule at each width: weakening against the capped control over window B
+    and against the no-failure control over window A, each control valid in its window;
+    localisation shown at a width where both comparisons pass on at least two measures."""
+    out = {}
+    for wf in sorted({r["width_factor"] for r in rows}):
+        res = {}
+        for control, window in (("cap", "B"), ("none", "A")):
+            sel = [r for r in rows if r["width_factor"] == wf and r["window"] == window]
+            per_seed = {}
+            for r in sel:
+                per_seed.setdefault(int(r["seed"]), {})[r["failure"]] = r
+            per_seed = {s: v for s, v in per_seed.items() if "weaken" in v and control in v}
+            d = loc.decide(per_seed, control)
+            d["window"] = window
+            d["control_valid"] = all(v[control]["valid"] for v in per_seed.values())
+            d["weaken_valid"] = all(v["weaken"]["valid"] for v in per_seed.values())
+            d["seeds"] = sorted(per_seed)
+            res[control] = d
+        res["shown"] = all(res[c]["shown"] and res[c]["control_valid"] for c in ("cap", "none"))
+        out[f"{wf:g}"] = res
+    return out
+
+
+def plot(rows, dec, out: Path, field_dir: Path | None = None) -> list:
+    from icedem.plotting import pyplot, save_figure
+
     plt = pyplot()
-
     files = []
-    fig, axes = plt.subplots(1, len(results), figsize=(5.5 * len(results), 6), squeeze=False)
-    for ax, (weak, res) in zip(axes[0], sorted(results.items(), reverse=True)):
-        first, last, floes, failed_xy, _ = res["_frames"]
-        y0 = first["xy"][floes, 1]
-        dy = last["xy"][floes, 1] - y0
-        # displacement minus the uniform (affine) part: where the deformation concentrates
-        A = np.vstack([y0, np.ones_like(y0)]).T
-        coef = np.linalg.lstsq(A, dy, rcond=None)[0]
-        from matplotlib.collections import PatchCollection
-        from matplotlib.patches import Circle
-
-        xy1 = last["xy"][floes]
-        coll = PatchCollection([Circle(p, r) for p, r in zip(xy1, last["radius"][floes])],
-                               cmap="coolwarm", linewidths=0)
-        coll.set_array(dy - A @ coef)
-        ax.add_collection(coll)
-        ax.set_xlim(xy1[:, 0].min() - 60, xy1[:, 0].max() + 60)
-        ax.set_ylim(xy1[:, 1].min() - 60, xy1[:, 1].max() + 60)
-        sc = coll
-        if len(failed_xy):
-            ax.plot(failed_xy[:, 0], failed_xy[:, 1], "k.", ms=3, label="failed contacts")
-            ax.legend(loc="upper right", fontsize=8)
-        ax.set_title(f"weakening {'on' if weak else 'off'}: localisation index "
-                     f"{res['localisation_index']:.2f}", fontsize=10)
-        ax.set_aspect("equal")
-        ax.set_xlabel("x (m), final positions")
-        fig.colorbar(sc, ax=ax, shrink=0.7, label="non-affine y displacement (m)")
-    axes[0, 0].set_ylabel("y (m)")
-    save_figure(fig, out / "localisation.png", dpi=120)
-    files.append(out / "localisation.png")
-
-    fig, ax = plt.subplots(figsize=(6, 4))
-    for weak, res in sorted(results.items(), reverse=True):
-        ax.plot(np.arange(res["bands"]) + 0.5, res["band_strain"], "o-",
-                label=f"weakening {'on' if weak else 'off'}")
-    ax.set_xlabel("band across the compression axis (bottom to top), strain after jamming")
-    ax.set_ylabel("band strain")
-    ax.legend()
-    ax.grid(alpha=0.3)
-    save_figure(fig, out / "strain_profile.png", dpi=120)
-    files.append(out / "strain_profile.png")
-
-    res = results.get(1)
-    if res is not None and "thickness_mean_before" in res:
-        _, last, floes, _, first = res["_frames"]
-        fig, ax = plt.subplots(figsize=(6, 4))
-        bins = np.linspace(0, max(first["d_thickness"][floes].max(), last["d_thickness"][floes].max()) * 1.05, 25)
-        ax.hist(first["d_thickness"][floes], bins=bins, alpha=0.6, label="before")
-        ax.hist(last["d_thickness"][floes], bins=bins, alpha=0.6, label="after (ridging on)")
-        ax.set_xlabel("floe thickness (m)")
-        ax.set_ylabel("floes")
-        ax.legend()
-        save_figure(fig, out / "thickness_distribution.png", dpi=120)
-        files.append(out / "thickness_distribution.png")
+    widths = sorted({r["width_factor"] for r in rows})
+    fig, axes = plt.subplots(2, 3, figsize=(14, 8))
+    colours = {"weaken": "C3", "cap": "C0", "none": "C7"}
+    for ax, m in zip(axes.flat, MEASURES + ("intact_overlap_max",)):
+        for f in FAILURES:
+            for window, mk in (("B", "o"), ("A", "s")):
+                if f == "none" and window == "B" and m != "intact_overlap_max":
+                    continue    # no-failure control: only its valid window A
+                sel = [r for r in rows if r["failure"] == f and r["window"] == window and r.get(m) is not None]
+                if not sel:
+                    continue
+                x = np.array([r["width_factor"] for r in sel]) * (1 + 0.04 * (FAILURES.index(f) - 1))
+                y = np.array([r[m] for r in sel])
+                ax.plot(x, y, mk, color=colours[f], alpha=0.35, ms=4)
+                mean = [np.mean(y[np.isclose(x / (1 + 0.04 * (FAILURES.index(f) - 1)), w)]) for w in widths]
+                ax.plot(np.array(widths) * (1 + 0.04 * (FAILURES.index(f) - 1)), mean, "-" + mk,
+                        color=colours[f], label=f"{f}, window {window}")
+        if m.endswith("cluster"):
+            ax.axhline(1.0, color="k", lw=0.8, ls=":")
+        if m == "intact_overlap_max":
+            ax.axhline(OVERLAP_BOUND, color="k", lw=0.8, ls="--")
+            ax.set_yscale("log")
+        ax.set_xscale("log")
+        ax.set_xlabel("contact width / W0")
+        ax.set_title(m.replace("_", " "), fontsize=10)
+        ax.grid(alpha=0.3)
+    axes[0, 0].legend(fontsize=7)
+    shown = {w: dec[w]["shown"] for w in dec}
+    fig.suptitle("localisation measures per seed (dots) and mean (lines); decision per width "
+                 + ", ".join(f"x{w}: {'shown' if s else 'not shown'}" for w, s in shown.items()), fontsize=10)
+    save_figure(fig, out / "measures.png", dpi=110)
+    files.append(out / "measures.png")
+    if field_dir is not None:
+        files += plot_field(field_dir, out)
     return files
 
 
+def plot_field(sdir: Path, out: Path) -> list:
+    """D2_min maps and failed contacts of one seed at W0 (window B; the no-failure control in
+    its valid window A), and the stress and intact-overlap histories of the three runs."""
+    from matplotlib.collections import PatchCollection
+    from matplotlib.patches import Circle
+
+    from icedem.plotting import pyplot, save_figure
+
+    plt = pyplot()
+    rng = np.random.default_rng(0)
+    names = [("weaken_w1", "weakening"), ("cap_w1", "failure, no softening"), ("none", "no failure")]
+    runs = {n: (loc.read_dump(sdir / n / "dump.lammpstrj"), loc.read_contacts(sdir / n / "contacts.dump"),
+                read_record(sdir / n / "record.dat")) for n, _ in names}
+    jam = jamming_step(runs["none"][2])
+    ov_none = overlap_history(runs["none"][0], runs["none"][1])
+    ok = ov_none[:, 2] <= OVERLAP_BOUND
+    end_a = int(ov_none[np.nonzero(ok)[0][-1], 0]) if ok.any() else jam
+    fig, axes = plt.subplots(1, 3, figsize=(16, 5.8))
+    for ax, (n, label) in zip(axes, names):
+        frames, contacts, _ = runs[n]
+        end = end_a if n == "none" else frames[-1]["step"]
+        ref, last = frame_at(frames, jam), frame_at(frames, end)
+        m = loc.measures(ref, last, frames[0], contacts.get(last["step"]), rng)
+        xy, d2 = m["_d2min"]
+        floes = last["type"] == 1
+        good = np.isfinite(loc.d2min(ref["xy"][floes], last["xy"][floes], ref["Lx"],
+                                     2.6 * np.mean(ref["radius"][floes])))
+        coll = PatchCollection([Circle(p, r) for p, r in zip(xy, last["radius"][floes][good])],
+                               cmap="magma_r", linewidths=0)
+        coll.set_array(np.log10(np.maximum(d2, 1e-6)))
+        ax.add_collection(coll)
+        walls = last["xy"][~floes]
+        ax.plot(walls[:, 0], walls[:, 1], "s", color="0.5", ms=2)
+        if "_failed_xy" in m and len(m["_failed_xy"]):
+            ax.plot(m["_failed_xy"][:, 0], m["_failed_xy"][:, 1], ".", color="C2", ms=3, label="failed contacts")
+            ax.legend(loc="upper right", fontsize=7)
+        ax.set_xlim(0, ref["Lx"])
+        ax.set_ylim(last["xy"][:, 1].min() - 80, last["xy"][:, 1].max() + 80)
+        ax.set_aspect("equal")
+        ax.set_title(f"{label}: D2min top-10% share {m['d2min_top10_share']:.2f}", fontsize=9)
+        fig.colorbar(coll, ax=ax, shrink=0.7, label="log10 D2min (m^2)")
+    save_figure(fig, out / "field.png", dpi=110)
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(11, 4))
+    for n, label in names:
+        frames, contacts, rec = runs[n]
+        a1.plot(rec["strain"], rec["stress_N_per_m"] / 1e3, lw=1, label=label)
+        o = overlap_history(frames, contacts)
+        a2.plot(np.interp(o[:, 0], rec["step"], rec["strain"]), o[:, 2], lw=1, label=label + ", largest")
+        a2.plot(np.interp(o[:, 0], rec["step"], rec["strain"]), o[:, 1], lw=1, ls=":", label=label + ", mean")
+    a1.set_yscale("symlog", linthresh=1.0)
+    a1.set_xlabel("uniaxial strain")
+    a1.set_ylabel("wall stress (kN per m)")
+    a2.axhline(OVERLAP_BOUND, color="k", ls="--", lw=0.8)
+    a2.set_yscale("log")
+    a2.set_xlabel("uniaxial strain")
+    a2.set_ylabel("intact-contact overlap / smaller radius")
+    for a in (a1, a2):
+        a.legend(fontsize=7)
+        a.grid(alpha=0.3)
+    save_figure(fig, out / "stress_overlap.png", dpi=110)
+    return [out / "field.png", out / "stress_overlap.png"]
+
+
 def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m icedem.floe_scale",
-                                     description=__doc__.split("\n\n")[0])
+    parser = argparse.ArgumentParser(prog="python -m icedem.floe_scale", description=__doc__.split("\n\n")[0])
     parser.add_argument("--params", help="K_Ic parameter file (JSON from icedem.sweep)")
-    parser.add_argument("--kic", type=float,
-                        help="K_Ic instead of a parameter file (N m^-5/2, i.e. N/m per m^1.5)")
-    parser.add_argument("--out", default="demo_output/floe_scale",
-                        help="output directory (default demo_output/floe_scale)")
-    parser.add_argument("--np", type=int, default=1, dest="nprocs",
-                        help="MPI ranks per run (count, default 1)")
-    parser.add_argument("--bands", type=int, default=10,
-                        help="bands across the compression axis for the band index (count, default 10)")
+    parser.add_argument("--kic", type=float, help="K_Ic per metre of contact width instead of a file (N m^-5/2)")
+    parser.add_argument("--out", default="demo_output/floe_scale", help="output directory (default demo_output/floe_scale)")
+    parser.add_argument("--np", type=int, default=1, dest="nprocs", help="MPI ranks per run (count, default 1)")
+    parser.add_argument("--seeds", type=int, nargs="+", default=[1, 2, 3, 4, 5], help="field seeds (seeds, default 1 2 3 4 5)")
+    parser.add_argument("--widths", type=float, nargs="+", default=[0.3, 1.0, 3.0, 10.0],
+                        help="contact widths as factors of W0 (-, default 0.3 1 3 10)")
+    parser.add_argument("--field", action="append", default=[], metavar="KEY=VALUE",
+                        help="field generator setting, e.g. --field Lx=1000 (m or -, as the generator's --help; repeatable)")
     parser.add_argument("--var", action="append", default=[], metavar="NAME=VALUE",
-                        help="any deck variable, e.g. --var nx=12 (repeatable)")
-    parser.add_argument("--seeds", type=int, nargs="*",
-                        help="repeat the runs for these random seeds (seeds; metrics per seed and "
-                             "their mean, figures from the first)")
+                        help="any deck variable, e.g. --var strain=0.1 (units as the deck; repeatable)")
+    parser.add_argument("--overlaps", nargs="+", metavar="RUNDIR",
+                        help="only print the intact-contact overlap history of these run directories (-, overlap / smaller radius)")
     args = parser.parse_args(argv)
+    if args.overlaps:
+        for wd in map(Path, args.overlaps):
+            rec = read_record(wd / "record.dat")
+            o = overlap_history(loc.read_dump(wd / "dump.lammpstrj"), loc.read_contacts(wd / "contacts.dump"))
+            print(f"{wd}: strain, mean and largest intact overlap / smaller radius")
+            for step, mean, top in o:
+                print(f"  {np.interp(step, rec['step'], rec['strain']):.4f} {mean:.4f} {top:.4f}")
+        return 0
     try:
         kic = resolve_kic(args.params, args.kic)
     except fitmod.ParamsError as exc:
         print(f"ERROR: {exc}", file=sys.stderr)
         return 2
-    variables = {"ndump": 500}
+    variables = {"ndump": 2000, "K_Ic": kic}
     for item in args.var:
         key, sep, value = item.partition("=")
         if not sep:
             parser.error(f"--var wants NAME=VALUE, got {item!r}")
         variables[key] = value
-    variables["K_Ic"] = kic
-    print(f"floe_scale_2d: K_Ic = {kic:.4g} N m^-5/2; runs with weakening on and off")
+    spec_kw = {}
+    for item in args.field:
+        key, sep, value = item.partition("=")
+        if not sep or key not in fsf.FieldSpec.__dataclass_fields__:
+            parser.error(f"--field wants KEY=VALUE with KEY one of {list(fsf.FieldSpec.__dataclass_fields__)}, got {item!r}")
+        spec_kw[key] = type(getattr(fsf.FieldSpec(), key))(value)
+    E = float(variables.get("E", deck.defaults("floe_scale_2d")["E"]))
+    W0 = chord_width(kic, E, fsf.FieldSpec(**spec_kw))
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    if args.seeds:
-        per_seed = {}
-        for seed in args.seeds:
-            sub = ["--kic", str(kic), "--out", str(out / f"seed{seed}"), "--np", str(args.nprocs),
-                   "--bands", str(args.bands), "--var", f"seed={seed}"] + \
-                  [a for item in args.var if not item.startswith("seed=") for a in ("--var", item)]
-            if main(sub) != 0:
-                return 1
-            per_seed[seed] = json.loads((out / f"seed{seed}" / "localisation.json").read_text())
-        keys = ("localisation_index", "failed_fraction_in_band", "stress_final_N_per_m")
-        summary = {"K_Ic": kic, "seeds": args.seeds, "per_seed": per_seed}
-        for run_name in ("weakening_on", "weakening_off"):
-            summary[run_name] = {}
-            for key in keys:
-                vals = [d[run_name].get(key) for d in per_seed.values() if d[run_name].get(key) is not None]
-                if vals:
-                    summary[run_name][key + "_mean"] = float(np.mean(vals))
-                    summary[run_name][key + "_min"] = float(np.min(vals))
-                    summary[run_name][key + "_max"] = float(np.max(vals))
-        (out / "localisation_seeds.json").write_text(json.dumps(summary, indent=2) + "\n")
-        print(f"  wrote {out / 'localisation_seeds.json'}")
-        return 0
-    records, results, walls = {}, {}, {}
-    for weak in (0, 1):
-        t0 = time.time()
-        wd = run(out / f"weakening{weak}", dict(variables, weakening=weak), args.nprocs)
-        records[weak] = read_record(wd / "record.dat")
-        walls[weak] = time.time() - t0
-    # both runs measured from the step where the run without weakening jams (same strain)
-    jam = jamming_step(records[0])
-    for weak in (1, 0):
-        results[weak] = analyse_run(out / f"weakening{weak}", args.bands, from_step=jam)
-        results[weak]["wall_s"] = walls[weak]
-        results[weak]["jamming_strain"] = float(
-            records[0]["strain"][np.searchsorted(records[0]["step"], jam)])
-        print(f"  weakening {weak}: localisation index {results[weak]['localisation_index']:.3g}, "
-              f"{results[weak]['nfailed_final']} failed contacts ({results[weak]['wall_s']:.0f} s)")
-    plt = pyplot()
-
-    fig, ax = plt.subplots(figsize=(6, 4))
-    for weak, rec in sorted(records.items(), reverse=True):
-        ax.plot(rec["strain"], rec["stress_N_per_m"] / 1e3, lw=1,
-                label=f"weakening {'on' if weak else 'off'}")
-    ax.set_xlabel("uniaxial strain")
-    ax.set_ylabel("wall stress (kN per m)")
-    ax.set_yscale("symlog", linthresh=1.0)
-    ax.legend()
-    ax.grid(alpha=0.3)
-    save_figure(fig, out / "stress_strain.png", dpi=130)
-    files = [out / "stress_strain.png"] + plot_field(results, out)
-    summary = {}
-    for weak, res in results.items():
-        doc = {k: v for k, v in res.items() if not k.startswith("_")}
-        doc["max_abs_dvol_rel"] = float(np.max(np.abs(records[weak]["dvol_rel"])))
-        doc["stress_final_N_per_m"] = float(records[weak]["stress_N_per_m"][-1])
-        summary["weakening_on" if weak else "weakening_off"] = doc
-    summary["K_Ic"] = kic
-    (out / "localisation.json").write_text(json.dumps(summary, indent=2) + "\n")
-    for f in files + [out / "localisation.json"]:
+    print(f"floe_scale_2d: K_Ic = {kic:.4g} N m^-5/2, W0 = {W0:.3g} m (chord at failure), E = {E:.3g} Pa; "
+          f"seeds {args.seeds}, widths x{args.widths}")
+    rows, walls = [], {}
+    for seed in args.seeds:
+        sdir = out / f"seed{seed}"
+        sdir.mkdir(exist_ok=True)
+        spec = fsf.FieldSpec(**dict(spec_kw, seed=seed))
+        if not (sdir / "field.data").exists():
+            fsf.write_data(fsf.make_field(spec), sdir / "field.data")
+        data = str((sdir / "field.data").resolve())
+        plan = [("none", dict(variables, failure="none", width=W0, data=data))]
+        plan += [(f"{f}_w{w:g}", dict(variables, failure=f, width=w * W0, data=data))
+                 for w in args.widths for f in ("weaken", "cap")]
+        for name, v in plan:
+            walls[f"seed{seed}/{name}"] = wall = run_once(sdir / name, v, args.nprocs)
+            print(f"  seed {seed} {name}: {'done' if wall == 0 else f'{wall:.0f} s'}", flush=True)
+        rows += analyse_seed(sdir, args.widths, np.random.default_rng(seed))
+    write_csv(rows, out / "runs.csv")
+    dec = decision(read_csv(out / "runs.csv"))
+    doc = {"K_Ic": kic, "E": E, "W0": W0, "seeds": args.seeds, "widths": args.widths,
+           "overlap_bound": OVERLAP_BOUND, "decision": dec, "wall_s": walls}
+    (out / "decision.json").write_text(json.dumps(doc, indent=2) + "\n")
+    first = out / f"seed{args.seeds[0]}"
+    files = plot(read_csv(out / "runs.csv"), dec, out, first if 1.0 in args.widths else None)
+    for wf, d in dec.items():
+        print(f"  width x{wf}: localisation {'SHOWN' if d['shown'] else 'not shown'} "
+              f"(against cap: {d['cap']['passed']} measures, against none: {d['none']['passed']})")
+    for f in files + [out / "runs.csv", out / "decision.json"]:
         print(f"  wrote {f}")
     return 0
 

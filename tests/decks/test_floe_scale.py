@@ -1,4 +1,4 @@
-"""The floe-scale deck (input_decks/floe_scale_2d) and its driver."""
+"""The floe-scale deck (input_decks/floe_scale_2d), its field generator and its driver."""
 
 import json
 
@@ -6,21 +6,29 @@ import numpy as np
 import pytest
 
 from decks_util import FLOE_SCALE_STYLES, require_styles, run_deck_file
-from icedem import floe_scale
+from icedem import env, floe_scale
+from icedem import floe_scale_field as fsf
 from icedem.analysis import field
 from icedem.analysis import fit as fitmod
 
-TINY = {"nx": 5, "ny": 5, "strain": 0.2, "vwall": 0.2, "nout": 50}
+TINY_FIELD = {"Lx": 500.0, "Ly": 500.0, "concentration": 0.7}
+TINY = {"strain": 0.15, "nout": 100, "ndump": 1000}
+
+
+@pytest.fixture(scope="module")
+def tiny_data(tmp_path_factory):
+    return fsf.write_data(fsf.make_field(fsf.FieldSpec(seed=3, **TINY_FIELD)),
+                          tmp_path_factory.mktemp("field") / "field.data")
 
 
 @pytest.mark.parametrize("name,value,text", [
-    ("K_Ic", -1.0, "K_Ic must be > 0"), ("vwall", 0.0, "wall speed vwall must be > 0"),
-    ("hmin", -0.5, "need 0 < hmin <= hmax")])
+    ("K_Ic", -1.0, "K_Ic must be > 0"), ("rate", 0.0, "strain rate must be > 0"),
+    ("width", 0.0, "contact width must be > 0 m"), ("failure", "soft", "failure must be weaken, cap or none")])
 def test_bad_deck_variable_stops_before_the_run(tmp_path, name, value, text):
     proc, log = run_deck_file(floe_scale.DECK, tmp_path, {name: value})
     assert proc.returncode != 0
     assert f"ERROR: floe_scale_2d: {text}" in log
-    assert "Created" not in log
+    assert "Created" not in log and "Reading data file" not in log
 
 
 def test_missing_or_malformed_parameter_file_stops(tmp_path, capsys):
@@ -29,7 +37,7 @@ def test_missing_or_malformed_parameter_file_stops(tmp_path, capsys):
     (tmp_path / "bad.json").write_text('{"format": "icedem-kic-1", "K_Ic": "big"}')
     assert floe_scale.main(["--params", str(tmp_path / "bad.json"), "--out", str(tmp_path)]) == 2
     assert "K_Ic must be a number > 0" in capsys.readouterr().err
-    assert not any(tmp_path.glob("weakening*"))  # no run started
+    assert not any(tmp_path.glob("seed*"))  # no run started
 
 
 def test_parameter_file_feeds_kic(tmp_path):
@@ -38,69 +46,160 @@ def test_parameter_file_feeds_kic(tmp_path):
     assert floe_scale.resolve_kic(None, kic=1.5e5) == 1.5e5
 
 
+def test_chord_width_is_self_consistent():
+    """W0 is the lens chord 2 sqrt(2 R* delta_f) at the failure overlap delta_f = K W0 sqrt(h)/E."""
+    spec = fsf.FieldSpec()
+    kic, E = 8.9e5, 5e7
+    w = floe_scale.chord_width(kic, E, spec)
+    rstar = 0.25 * (spec.rmin + spec.rmax)
+    h = spec.hmin + (spec.hmax - spec.hmin) / 3
+    assert w == pytest.approx(2 * np.sqrt(2 * rstar * kic * w * np.sqrt(h) / E), rel=1e-12)
+
+
 def test_localisation_index_of_a_shear_band():
     """A band that takes all the strain gives a large index; a uniform strain gives 1."""
     y0 = np.linspace(0, 100, 1001)
-    uniform = -0.1 * y0
-    res = field.localisation(y0, uniform, bands=10)
+    res = field.localisation(y0, -0.1 * y0, bands=10)
     assert res["localisation_index"] == pytest.approx(1.0, rel=1e-6)
-    band = -np.clip(y0 - 40, 0, 10) * 0.5  # all the shortening in the band 40 < y < 50
-    res = field.localisation(y0, band, bands=10)
+    res = field.localisation(y0, -np.clip(y0 - 40, 0, 10) * 0.5, bands=10)
     assert res["localisation_index"] > 3
-    assert 40 < res["most_deformed_band_y"] < 60
 
 
-def test_total_volume_closed_form():
-    assert floe_scale.total_volume([1.0, 2.0], [3.0, 0.5]) == pytest.approx(np.pi * (3 + 2))
+def test_field_is_irregular_and_does_not_overlap():
+    f = fsf.make_field(fsf.FieldSpec(seed=5, Lx=1200.0, Ly=1200.0))
+    floes = f.floes
+    xy, r = f.xy[floes], f.radius[floes]
+    d = xy[:, None, :] - xy[None, :, :]
+    d[..., 0] -= 1200.0 * np.round(d[..., 0] / 1200.0)
+    dist = np.hypot(d[..., 0], d[..., 1]) + np.eye(len(r)) * 1e9
+    gap = (dist - r[:, None] - r[None, :]) / np.minimum(r[:, None], r[None, :])
+    assert gap.min() > -1e-3    # the generator's tolerance: overlaps below 1e-3 of the smaller radius
+    assert 0.7 < fsf.concentration(f) < 0.82
+    # no lattice: the nearest-neighbour directions spread over all angles (a hexagonal packing
+    # would put them at 60 degree multiples, with 6-fold order |<exp(6 i theta)>| near 1); for
+    # random directions the order is of size 1/sqrt(N): below 4/sqrt(N)
+    k = np.argmin(dist, axis=1)
+    theta = np.arctan2(d[np.arange(len(r)), k, 1], d[np.arange(len(r)), k, 0])
+    assert abs(np.mean(np.exp(6j * theta))) < 4 / np.sqrt(len(r))
+    # one seed, one field
+    g = fsf.make_field(fsf.FieldSpec(seed=5, Lx=1200.0, Ly=1200.0))
+    assert np.array_equal(f.xy, g.xy) and np.array_equal(f.radius, g.radius)
 
 
 @pytest.fixture(scope="module")
-def tiny_field(tmp_path_factory):
+def tiny_runs(tiny_data, tmp_path_factory):
     require_styles(*FLOE_SCALE_STYLES)
-    out = tmp_path_factory.mktemp("field")
-    runs = {}
-    for np_ in (1, 2):
-        runs[np_] = floe_scale.run(out / f"np{np_}", dict(TINY, ridging=1), nprocs=np_)
+    out = tmp_path_factory.mktemp("runs")
+    runs = {np_: floe_scale.run(out / f"np{np_}", dict(TINY, data=tiny_data), nprocs=np_) for np_ in (1, 2)}
+    runs["cap"] = floe_scale.run(out / "cap", dict(TINY, data=tiny_data, failure="cap"))
     return runs
 
 
-def test_floe_scale_tiny_serial_and_two_ranks(tiny_field):
-    a = floe_scale.read_record(tiny_field[1] / "record.dat")
-    b = floe_scale.read_record(tiny_field[2] / "record.dat")
-    assert len(a["step"]) == len(b["step"]) > 3
-    assert a["strain"][-1] == pytest.approx(TINY["strain"], rel=0.05)
+def _atoms(data_file):
+    """id -> (type, diameter-free radius from the Atoms section, thickness) of a write_data file."""
+    text = data_file.read_text().splitlines()
+    k = next(i for i, line in enumerate(text) if line.startswith("Atoms"))
+    rows = []
+    for line in text[k + 2:]:
+        if not line.strip():
+            break
+        rows.append([float(v) for v in line.split()[:7]])
+    rows = np.array(sorted(rows))
+    return rows[:, 0], rows[:, 1], rows[:, 2]
 
 
-def test_volume_conserved_with_ridging(tiny_field):
-    rec = floe_scale.read_record(tiny_field[1] / "record.dat")
-    # volume-conserving ridging moves plan area into thickness pair by pair: the total
-    # sum(pi r^2 h) changes only by round-off (1e-10 relative)
-    assert np.max(np.abs(rec["dvol_rel"])) < 1e-10
+def test_floe_sizes_are_the_same_on_one_and_two_ranks(tiny_runs):
+    a = _atoms(tiny_runs[1] / "initial.data")
+    b = _atoms(tiny_runs[2] / "initial.data")
+    assert len(a[0]) > 30
+    for x, y in zip(a, b):
+        assert np.array_equal(x, y)    # ids, types and diameters, bit for bit
+    ra = floe_scale.read_record(tiny_runs[1] / "record.dat")
+    rb = floe_scale.read_record(tiny_runs[2] / "record.dat")
+    assert len(ra["step"]) == len(rb["step"]) > 3
+    assert ra["strain"][-1] == pytest.approx(TINY["strain"], rel=0.02)
 
 
-def test_ridging_changes_thickness_without_volume_change(tiny_field):
-    rec = floe_scale.read_record(tiny_field[1] / "record.dat")
-    assert rec["nfailed"][-1] > 0  # some contacts failed and ridged
-    text = (tiny_field[1] / "summary.txt").read_text()
-    assert "ridging 1" in text
+def test_wall_contacts_never_fail_and_walls_keep_their_size(tiny_runs):
+    from icedem.analysis import localisation as loc
+
+    for key in (1, "cap"):
+        frames = loc.read_dump(tiny_runs[key] / "dump.lammpstrj")
+        contacts = loc.read_contacts(tiny_runs[key] / "contacts.dump")
+        walls = set(frames[0]["id"][frames[0]["type"] == 2].tolist())
+        on_wall = np.concatenate([c[np.isin(c[:, 0], list(walls)) | np.isin(c[:, 1], list(walls))]
+                                  for c in contacts.values()])
+        floe_floe = np.concatenate([c[~(np.isin(c[:, 0], list(walls)) | np.isin(c[:, 1], list(walls)))]
+                                    for c in contacts.values()])
+        assert len(on_wall) > 20 and np.all(on_wall[:, 2] == 0), "a wall contact failed"
+        assert np.any(floe_floe[:, 2] > 0), "no floe contact failed: the test shows nothing"
+        w0, w1 = frames[0]["type"] == 2, frames[-1]["type"] == 2
+        assert np.array_equal(frames[0]["radius"][w0], frames[-1]["radius"][w1])
+        assert np.array_equal(frames[0]["thickness"][w0], frames[-1]["thickness"][w1])
 
 
-def test_driver_weakening_on_off_and_its_files(tmp_path):
+def test_volume_conserved_with_ridging(tiny_runs):
+    for key in (1, 2, "cap"):
+        rec = floe_scale.read_record(tiny_runs[key] / "record.dat")
+        assert rec["nfailed"][-1] > 0
+        # volume-conserving ridging moves plan area into thickness: sum(pi r^2 h) changes by
+        # round-off only (1e-10 relative)
+        assert np.max(np.abs(rec["dvol_rel"])) < 1e-10
+
+
+def test_driver_runs_measures_and_decides(tmp_path, tiny_data):
     require_styles(*FLOE_SCALE_STYLES)
-    args = ["--kic", "1.0e6", "--out", str(tmp_path), "--bands", "4"]
-    for k, v in dict(TINY, ndump=200).items():
+    args = ["--kic", "8.9e5", "--out", str(tmp_path), "--seeds", "1", "2", "--widths", "1"]
+    for k, v in TINY_FIELD.items():
+        args += ["--field", f"{k}={v}"]
+    for k, v in TINY.items():
         args += ["--var", f"{k}={v}"]
     assert floe_scale.main(args) == 0
-    for name in ("stress_strain.png", "localisation.png", "strain_profile.png",
-                 "thickness_distribution.png", "localisation.json"):
+    for name in ("measures.png", "field.png", "stress_overlap.png", "runs.csv", "decision.json"):
         assert (tmp_path / name).stat().st_size > 0, name
-    doc = json.loads((tmp_path / "localisation.json").read_text())
-    on, off = doc["weakening_on"], doc["weakening_off"]
-    # without weakening no contact fails and the jammed field resists elastically; with it the
-    # failed contacts slide on the hydrostatic slip stress, so the final wall stress is lower
-    assert off["nfailed_final"] == 0 and on["nfailed_final"] > 0
-    assert on["stress_final_N_per_m"] < off["stress_final_N_per_m"]
-    assert on["max_abs_dvol_rel"] < 1e-10
-    # ridging thickens the floes that failed; without it thickness never changes
-    assert on["thickness_mean_after"] > on["thickness_mean_before"]
-    assert off["thickness_mean_after"] == pytest.approx(off["thickness_mean_before"], rel=1e-6)
+    rows = floe_scale.read_csv(tmp_path / "runs.csv")
+    assert {(r["failure"], r["window"]) for r in rows} == {(f, w) for f in floe_scale.FAILURES for w in "AB"}
+    none = [r for r in rows if r["failure"] == "none"]
+    assert all(r["nfailed"] == 0 and r["ridge_top10_share"] is None for r in none)
+    weak = [r for r in rows if r["failure"] == "weaken"]
+    assert all(r["nfailed"] > 0 and r["max_abs_dvol_rel"] < 1e-10 for r in weak)
+    # window A ends where the no-failure control is still valid
+    assert all(r["valid"] == 1 for r in none if r["window"] == "A")
+    doc = json.loads((tmp_path / "decision.json").read_text())
+    assert set(doc["decision"]) == {"1"}
+    # rerunning resumes: every run is found done, and the decision is recomputed identically
+    assert floe_scale.main(args) == 0
+    assert json.loads((tmp_path / "decision.json").read_text())["decision"] == doc["decision"]
+
+
+# ---------------------------------------------------------------- committed study
+RESULTS = env.ROOT / "input_decks" / "floe_scale_2d" / "results"
+
+
+@pytest.mark.skipif(not (RESULTS / "runs.csv").exists(), reason="no committed study")
+def test_committed_decision_follows_from_committed_csv():
+    rows = floe_scale.read_csv(RESULTS / "runs.csv")
+    doc = json.loads((RESULTS / "decision.json").read_text())
+    again = floe_scale.decision(rows)
+    assert set(again) == set(doc["decision"])
+    for w, d in again.items():
+        ref = doc["decision"][w]
+        assert d["shown"] == ref["shown"]
+        for control in ("cap", "none"):
+            assert d[control]["passed"] == ref[control]["passed"]
+            for m, r in d[control]["measures"].items():
+                assert r["localising_difference"] == pytest.approx(
+                    ref[control]["measures"][m]["localising_difference"], rel=1e-9, abs=1e-12)
+    seeds = {int(r["seed"]) for r in rows}
+    assert len(seeds) >= 5
+    assert {r["width_factor"] for r in rows} == {0.3, 1.0, 3.0, 10.0}
+    # every control used by the decision is valid in its window (largest intact overlap <= 5 % r)
+    for r in rows:
+        if (r["failure"], r["window"]) in (("cap", "B"), ("none", "A")):
+            assert r["valid"] == 1 and r["intact_overlap_max"] <= floe_scale.OVERLAP_BOUND
+    # the README quotes the decision of each width as the CSV gives it
+    readme = (RESULTS.parent / "README.md").read_text()
+    for w, d in again.items():
+        line = f"| x{w} | {'shown' if d['shown'] else 'not shown'} | {d['cap']['passed']} of " \
+               f"{len(d['cap']['measures'])} | {d['none']['passed']} of {len(d['none']['measures'])} |"
+        assert line in readme, line
