@@ -102,6 +102,16 @@ def overlap_history(frames, contacts) -> np.ndarray:
     return np.array(rows)
 
 
+def valid_end(overlap, jam: int) -> int:
+    """Window A's end: the last frame before the first one (after jamming) whose largest intact
+    overlap exceeds OVERLAP_BOUND; at least the jamming frame."""
+    after = overlap[overlap[:, 0] >= jam]
+    bad = np.nonzero(after[:, 2] > OVERLAP_BOUND)[0]
+    if len(bad) == 0:
+        return int(after[-1, 0]) if len(after) else jam
+    return int(after[bad[0] - 1, 0]) if bad[0] > 0 else int(after[0, 0])
+
+
 def frame_at(frames, step):
     k = int(np.searchsorted([f["step"] for f in frames], step))
     return frames[min(k, len(frames) - 1)]
@@ -118,11 +128,8 @@ def analyse_seed(sdir: Path, widths, rng) -> list:
                          "record": read_record(wd / "record.dat")}
         data[wd.name]["overlap"] = overlap_history(data[wd.name]["frames"], data[wd.name]["contacts"])
     none = data["none"]
-    jam = jamming_step(none["record"])
-    ov = none["overlap"]
-    valid = ov[:, 2] <= OVERLAP_BOUND
-    end_a = int(ov[np.nonzero(valid)[0][-1], 0]) if valid.any() else jam
-    end_a = max(end_a, int(frame_at(none["frames"], jam)["step"]))
+    jam = int(frame_at(none["frames"], jamming_step(none["record"]))["step"])
+    end_a = valid_end(none["overlap"], jam)
     rows = []
     for name, d in data.items():
         failure, _, wf = name.partition("_w")
@@ -264,10 +271,8 @@ def plot_field(sdir: Path, out: Path) -> list:
     names = [("weaken_w1", "weakening"), ("cap_w1", "failure, no softening"), ("none", "no failure")]
     runs = {n: (loc.read_dump(sdir / n / "dump.lammpstrj"), loc.read_contacts(sdir / n / "contacts.dump"),
                 read_record(sdir / n / "record.dat")) for n, _ in names}
-    jam = jamming_step(runs["none"][2])
-    ov_none = overlap_history(runs["none"][0], runs["none"][1])
-    ok = ov_none[:, 2] <= OVERLAP_BOUND
-    end_a = int(ov_none[np.nonzero(ok)[0][-1], 0]) if ok.any() else jam
+    jam = int(frame_at(runs["none"][0], jamming_step(runs["none"][2]))["step"])
+    end_a = valid_end(overlap_history(runs["none"][0], runs["none"][1]), jam)
     fig, axes = plt.subplots(1, 3, figsize=(16, 5.8))
     for ax, (n, label) in zip(axes, names):
         frames, contacts, _ = runs[n]

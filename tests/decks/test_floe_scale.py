@@ -203,3 +203,10 @@ def test_committed_decision_follows_from_committed_csv():
         line = f"| x{w} | {'shown' if d['shown'] else 'not shown'} | {d['cap']['passed']} of " \
                f"{len(d['cap']['measures'])} | {d['none']['passed']} of {len(d['none']['measures'])} |"
         assert line in readme, line
+
+
+def test_window_a_ends_before_the_first_invalid_frame():
+    ov = np.array([[0, 0, 0.001], [10, 0, 0.01], [20, 0, 0.04], [30, 0, 0.06], [40, 0, 0.03]])
+    assert floe_scale.valid_end(ov, 10) == 20      # 30 is beyond 5 % of r; 40 does not count
+    assert floe_scale.valid_end(ov[:3], 10) == 20  # valid to the end
+    assert floe_scale.valid_end(ov, 30) == 30      # invalid at once: the window is empty

@@ -1,5 +1,5 @@
 """Direction-independent measures of localisation in a plan-view floe field, each with a null
-distribution drawn from the same field (docs/analysis.md; input_decks/floe_scale_2d/README.md).
+distribution drawn from the same field (input_decks/floe_scale_2d/README.md states the decision rule).
 
 * **D²_min** (Falk & Langer 1998): per floe, the mean squared non-affine displacement of its
   neighbours (within ``cutoff`` in the reference frame) after the best local affine map, over
