@@ -216,6 +216,36 @@ def decision(rows) -> dict:
     return out
 
 
+def _pm(vals, fmt: str = ".3f") -> str:
+    vals = [v for v in vals if v is not None]
+    if not vals:
+        return "—"
+    if len(vals) == 1:
+        return format(vals[0], fmt)
+    return f"{format(np.mean(vals), fmt)} ± {format(np.std(vals, ddof=1), fmt)}"
+
+
+def results_markdown(rows, dec) -> str:
+    """The README's result tables, from runs.csv and the decision (mean ± seed std)."""
+    lines = ["| width | localisation | against capped (window B): measures passed | "
+             "against no failure (window A): measures passed |", "|---|---|---|---|"]
+    for w, d in dec.items():
+        lines.append(f"| x{w} | {'shown' if d['shown'] else 'not shown'} | {d['cap']['passed']} of "
+                     f"{len(d['cap']['measures'])} | {d['none']['passed']} of {len(d['none']['measures'])} |")
+    lines += ["", "| width | run | window | strain | largest / mean intact overlap (r) | failed contacts | "
+              + " | ".join(MEASURES) + " |", "|---" * (6 + len(MEASURES)) + "|"]
+    for w in sorted({r["width_factor"] for r in rows}):
+        for f, window in (("weaken", "B"), ("cap", "B"), ("weaken", "A"), ("cap", "A"), ("none", "A"), ("none", "B")):
+            sel = [r for r in rows if r["width_factor"] == w and r["failure"] == f and r["window"] == window]
+            if not sel or (f == "none" and w != sorted({r["width_factor"] for r in rows})[0] and window == "B"):
+                continue
+            strain = f"{np.mean([r['strain_from'] for r in sel]):.3f}–{np.mean([r['strain_to'] for r in sel]):.3f}"
+            ov = f"{max(r['intact_overlap_max'] for r in sel):.4f} / {max(r['intact_overlap_mean'] for r in sel):.4f}"
+            lines.append(f"| x{w:g} | {f} | {window} | {strain} | {ov} | {_pm([r['nfailed'] for r in sel], '.0f')} | "
+                         + " | ".join(_pm([r.get(m) for r in sel]) for m in MEASURES) + " |")
+    return "\n".join(lines) + "\n"
+
+
 def plot(rows, dec, out: Path, field_dir: Path | None = None) -> list:
     from icedem.plotting import pyplot, save_figure
 
@@ -386,12 +416,13 @@ def main(argv=None) -> int:
     doc = {"K_Ic": kic, "E": E, "W0": W0, "seeds": args.seeds, "widths": args.widths,
            "overlap_bound": OVERLAP_BOUND, "decision": dec, "wall_s": walls}
     (out / "decision.json").write_text(json.dumps(doc, indent=2) + "\n")
+    (out / "results.md").write_text(results_markdown(read_csv(out / "runs.csv"), dec))
     first = out / f"seed{args.seeds[0]}"
     files = plot(read_csv(out / "runs.csv"), dec, out, first if 1.0 in args.widths else None)
     for wf, d in dec.items():
         print(f"  width x{wf}: localisation {'SHOWN' if d['shown'] else 'not shown'} "
               f"(against cap: {d['cap']['passed']} measures, against none: {d['none']['passed']})")
-    for f in files + [out / "runs.csv", out / "decision.json"]:
+    for f in files + [out / "runs.csv", out / "decision.json", out / "results.md"]:
         print(f"  wrote {f}")
     return 0
 

@@ -155,7 +155,7 @@ def test_driver_runs_measures_and_decides(tmp_path, tiny_data):
     for k, v in TINY.items():
         args += ["--var", f"{k}={v}"]
     assert floe_scale.main(args) == 0
-    for name in ("measures.png", "field.png", "stress_overlap.png", "runs.csv", "decision.json"):
+    for name in ("measures.png", "field.png", "stress_overlap.png", "runs.csv", "decision.json", "results.md"):
         assert (tmp_path / name).stat().st_size > 0, name
     rows = floe_scale.read_csv(tmp_path / "runs.csv")
     assert {(r["failure"], r["window"]) for r in rows} == {(f, w) for f in floe_scale.FAILURES for w in "AB"}
