@@ -152,10 +152,12 @@ def analyse_seed(sdir: Path, widths, rng) -> list:
             row.update({k2: v for k2, v in m.items() if not k2.startswith("_")})
             rows.append(row)
     # the no-failure control does not depend on the width: one row per window, at every width
+    # of this seed that has runs (all of them, unless --no-run analyses a part of the study)
+    ran = [w for w in widths if any((sdir / f"{f}_w{w:g}" / "summary.txt").exists() for f in ("weaken", "cap"))]
     out = []
     for r in rows:
         if r["failure"] == "none":
-            out += [dict(r, width_factor=w) for w in widths]
+            out += [dict(r, width_factor=w) for w in ran]
         else:
             out.append(r)
     return out
@@ -192,10 +194,15 @@ def read_csv(path) -> list:
     return rows
 
 
+#: The decision rule needs at least this many seeds at a width; with fewer it is not decided.
+MIN_SEEDS = 5
+
+
 def decision(rows) -> dict:
     """The README's rule at each width: weakening against the capped control over window B
     and against the no-failure control over window A, each control valid in its window;
-    localisation shown at a width where both comparisons pass on at least two measures."""
+    localisation shown at a width where both comparisons pass on at least two measures, over
+    at least MIN_SEEDS seeds (``decided`` is false with fewer: the measures are still listed)."""
     out = {}
     for wf in sorted({r["width_factor"] for r in rows}):
         res = {}
@@ -211,9 +218,17 @@ def decision(rows) -> dict:
             d["weaken_valid"] = all(v["weaken"]["valid"] for v in per_seed.values())
             d["seeds"] = sorted(per_seed)
             res[control] = d
-        res["shown"] = all(res[c]["shown"] and res[c]["control_valid"] for c in ("cap", "none"))
+        res["decided"] = all(len(res[c]["seeds"]) >= MIN_SEEDS for c in ("cap", "none"))
+        res["shown"] = res["decided"] and all(res[c]["shown"] and res[c]["control_valid"] for c in ("cap", "none"))
         out[f"{wf:g}"] = res
     return out
+
+
+def verdict(d) -> str:
+    """A width's outcome in words: shown, not shown, or not decided (fewer than MIN_SEEDS seeds)."""
+    if not d["decided"]:
+        return f"not decided ({min(len(d[c]['seeds']) for c in ('cap', 'none'))} < {MIN_SEEDS} seeds)"
+    return "shown" if d["shown"] else "not shown"
 
 
 def _pm(vals, fmt: str = ".3f") -> str:
@@ -230,7 +245,7 @@ def results_markdown(rows, dec) -> str:
     lines = ["| width | localisation | against capped (window B): measures passed | "
              "against no failure (window A): measures passed |", "|---|---|---|---|"]
     for w, d in dec.items():
-        lines.append(f"| x{w} | {'shown' if d['shown'] else 'not shown'} | {d['cap']['passed']} of "
+        lines.append(f"| x{w} | {verdict(d)} | {d['cap']['passed']} of "
                      f"{len(d['cap']['measures'])} | {d['none']['passed']} of {len(d['none']['measures'])} |")
     lines += ["", "| width | run | window | strain | largest / mean intact overlap (r) | failed contacts | "
               + " | ".join(MEASURES) + " |", "|---" * (6 + len(MEASURES)) + "|"]
@@ -278,9 +293,8 @@ def plot(rows, dec, out: Path, field_dir: Path | None = None) -> list:
         ax.set_title(m.replace("_", " "), fontsize=10)
         ax.grid(alpha=0.3)
     axes[0, 0].legend(fontsize=7)
-    shown = {w: dec[w]["shown"] for w in dec}
     fig.suptitle("localisation measures per seed (dots) and mean (lines); decision per width "
-                 + ", ".join(f"x{w}: {'shown' if s else 'not shown'}" for w, s in shown.items()), fontsize=10)
+                 + ", ".join(f"x{w}: {verdict(d)}" for w, d in dec.items()), fontsize=10)
     save_figure(fig, out / "measures.png", dpi=110)
     files.append(out / "measures.png")
     if field_dir is not None:
@@ -362,6 +376,9 @@ def main(argv=None) -> int:
                         help="field generator setting, e.g. --field Lx=1000 (m or -, as the generator's --help; repeatable)")
     parser.add_argument("--var", action="append", default=[], metavar="NAME=VALUE",
                         help="any deck variable, e.g. --var strain=0.1 (units as the deck; repeatable)")
+    parser.add_argument("--no-run", action="store_true",
+                        help="run nothing: analyse the runs that exist (a part of the study; a width with runs "
+                             "of fewer than 5 seeds is not decided)")
     parser.add_argument("--overlaps", nargs="+", metavar="RUNDIR",
                         help="only print the intact-contact overlap history of these run directories (-, overlap / smaller radius)")
     args = parser.parse_args(argv)
@@ -408,9 +425,12 @@ def main(argv=None) -> int:
         plan += [(f"{f}_w{w:g}", dict(variables, failure=f, width=w * W0, data=data))
                  for w in args.widths for f in ("weaken", "cap")]
         for name, v in plan:
+            if args.no_run:
+                continue
             walls[f"seed{seed}/{name}"] = wall = run_once(sdir / name, v, args.nprocs)
             print(f"  seed {seed} {name}: {'done' if wall == 0 else f'{wall:.0f} s'}", flush=True)
-        rows += analyse_seed(sdir, args.widths, np.random.default_rng(seed))
+        if (sdir / "none" / "summary.txt").exists():
+            rows += analyse_seed(sdir, args.widths, np.random.default_rng(seed))
     write_csv(rows, out / "runs.csv")
     dec = decision(read_csv(out / "runs.csv"))
     doc = {"K_Ic": kic, "E": E, "W0": W0, "seeds": args.seeds, "widths": args.widths,
@@ -420,7 +440,7 @@ def main(argv=None) -> int:
     first = out / f"seed{args.seeds[0]}"
     files = plot(read_csv(out / "runs.csv"), dec, out, first if 1.0 in args.widths else None)
     for wf, d in dec.items():
-        print(f"  width x{wf}: localisation {'SHOWN' if d['shown'] else 'not shown'} "
+        print(f"  width x{wf}: localisation {verdict(d)} "
               f"(against cap: {d['cap']['passed']} measures, against none: {d['none']['passed']})")
     for f in files + [out / "runs.csv", out / "decision.json", out / "results.md"]:
         print(f"  wrote {f}")

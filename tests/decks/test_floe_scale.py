@@ -167,8 +167,18 @@ def test_driver_runs_measures_and_decides(tmp_path, tiny_data):
     assert all(r["valid"] == 1 for r in none if r["window"] == "A")
     doc = json.loads((tmp_path / "decision.json").read_text())
     assert set(doc["decision"]) == {"1"}
+    # two seeds: below the rule's five, so the width is not decided and nothing is shown
+    assert doc["decision"]["1"]["decided"] is False and doc["decision"]["1"]["shown"] is False
+    assert "not decided (2 < 5 seeds)" in (tmp_path / "results.md").read_text()
     # rerunning resumes: every run is found done, and the decision is recomputed identically
     assert floe_scale.main(args) == 0
+    assert json.loads((tmp_path / "decision.json").read_text())["decision"] == doc["decision"]
+    # --no-run analyses what exists: a width never run gets no rows and starts no run
+    more = list(args)
+    more[more.index("--widths") + 1] += " 3"
+    assert floe_scale.main(" ".join(more).split() + ["--no-run"]) == 0
+    assert not any(tmp_path.glob("seed*/*_w3"))
+    assert {r["width_factor"] for r in floe_scale.read_csv(tmp_path / "runs.csv")} == {1.0}
     assert json.loads((tmp_path / "decision.json").read_text())["decision"] == doc["decision"]
 
 
@@ -184,14 +194,14 @@ def test_committed_decision_follows_from_committed_csv():
     assert set(again) == set(doc["decision"])
     for w, d in again.items():
         ref = doc["decision"][w]
-        assert d["shown"] == ref["shown"]
+        assert d["shown"] == ref["shown"] and d["decided"] == ref["decided"]
         for control in ("cap", "none"):
             assert d[control]["passed"] == ref[control]["passed"]
             for m, r in d[control]["measures"].items():
                 assert r["localising_difference"] == pytest.approx(
                     ref[control]["measures"][m]["localising_difference"], rel=1e-9, abs=1e-12)
-    seeds = {int(r["seed"]) for r in rows}
-    assert len(seeds) >= 5
+    # the study's contact width W0 is decided (at least 5 seeds); every width has runs
+    assert again["1"]["decided"]
     assert {r["width_factor"] for r in rows} == {0.3, 1.0, 3.0, 10.0}
     # every control used by the decision is valid in its window (largest intact overlap <= 5 % r)
     for r in rows:
@@ -200,7 +210,7 @@ def test_committed_decision_follows_from_committed_csv():
     # the README quotes the decision of each width as the CSV gives it
     readme = (RESULTS.parent / "README.md").read_text()
     for w, d in again.items():
-        line = f"| x{w} | {'shown' if d['shown'] else 'not shown'} | {d['cap']['passed']} of " \
+        line = f"| x{w} | {floe_scale.verdict(d)} | {d['cap']['passed']} of " \
                f"{len(d['cap']['measures'])} | {d['none']['passed']} of {len(d['none']['measures'])} |"
         assert line in readme, line
 
