@@ -58,13 +58,13 @@ def resolve_kic(params_path=None, kic=None) -> float:
     return DEFAULT_KIC
 
 
-def chord_width(kic, E, spec: fsf.FieldSpec) -> float:
-    """W0 = 8 R* K_Ic sqrt(h)/E: the chord 2 sqrt(2 R* delta_f) of the contact lens at failure,
-    delta_f = F_c/(E h) with F_c = K_Ic W0 h^(3/2) (W0 the chord itself), for the mean pair:
+def chord_width(kic, E, spec: fsf.FieldSpec, exponent: float = 1.5) -> float:
+    """W0 = 8 R* K_Ic h^(n-1)/E: the chord 2 sqrt(2 R* delta_f) of the contact lens at failure,
+    delta_f = F_c/(E h) with F_c = K_Ic W0 h^n (W0 the chord itself), for the mean pair:
     R* = r_mean/2, h = E[min(h_i, h_j)] = h_min + (h_max - h_min)/3 (two uniform thicknesses)."""
     r_mean = 0.5 * (spec.rmin + spec.rmax)
     h = spec.hmin + (spec.hmax - spec.hmin) / 3.0
-    return 8.0 * (0.5 * r_mean) * kic * np.sqrt(h) / E
+    return 8.0 * (0.5 * r_mean) * kic * h ** (exponent - 1.0) / E
 
 
 def read_record(path) -> dict:
@@ -408,10 +408,11 @@ def main(argv=None) -> int:
             parser.error(f"--field wants KEY=VALUE with KEY one of {list(fsf.FieldSpec.__dataclass_fields__)}, got {item!r}")
         spec_kw[key] = type(getattr(fsf.FieldSpec(), key))(value)
     E = float(variables.get("E", deck.defaults("floe_scale_2d")["E"]))
-    W0 = chord_width(kic, E, fsf.FieldSpec(**spec_kw))
+    n = float(variables.get("exponent", deck.defaults("floe_scale_2d")["exponent"]))
+    W0 = chord_width(kic, E, fsf.FieldSpec(**spec_kw), n)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    print(f"floe_scale_2d: K_Ic = {kic:.4g} N m^-5/2, W0 = {W0:.3g} m (chord at failure), E = {E:.3g} Pa; "
+    print(f"floe_scale_2d: K_Ic = {kic:.4g} N m^-{1 + n:g}, exponent {n:g}, W0 = {W0:.3g} m (chord at failure), E = {E:.3g} Pa; "
           f"seeds {args.seeds}, widths x{args.widths}")
     rows, walls = [], {}
     for seed in args.seeds:
@@ -433,7 +434,7 @@ def main(argv=None) -> int:
             rows += analyse_seed(sdir, args.widths, np.random.default_rng(seed))
     write_csv(rows, out / "runs.csv")
     dec = decision(read_csv(out / "runs.csv"))
-    doc = {"K_Ic": kic, "E": E, "W0": W0, "seeds": args.seeds, "widths": args.widths,
+    doc = {"K_Ic": kic, "exponent": n, "E": E, "W0": W0, "seeds": args.seeds, "widths": args.widths,
            "overlap_bound": OVERLAP_BOUND, "decision": dec, "wall_s": walls}
     (out / "decision.json").write_text(json.dumps(doc, indent=2) + "\n")
     (out / "results.md").write_text(results_markdown(read_csv(out / "runs.csv"), dec))

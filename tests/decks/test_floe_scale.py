@@ -54,6 +54,9 @@ def test_chord_width_is_self_consistent():
     rstar = 0.25 * (spec.rmin + spec.rmax)
     h = spec.hmin + (spec.hmax - spec.hmin) / 3
     assert w == pytest.approx(2 * np.sqrt(2 * rstar * kic * w * np.sqrt(h) / E), rel=1e-12)
+    # another exponent n: delta_f = K W h^(n-1)/E
+    w = floe_scale.chord_width(kic, E, spec, 1.15)
+    assert w == pytest.approx(2 * np.sqrt(2 * rstar * kic * w * h ** 0.15 / E), rel=1e-12)
 
 
 def test_localisation_index_of_a_shear_band():
