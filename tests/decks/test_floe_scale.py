@@ -223,3 +223,20 @@ def test_window_a_ends_before_the_first_invalid_frame():
     assert floe_scale.valid_end(ov, 10) == 20      # 30 is beyond 5 % of r; 40 does not count
     assert floe_scale.valid_end(ov[:3], 10) == 20  # valid to the end
     assert floe_scale.valid_end(ov, 30) == 30      # invalid at once: the window is empty
+
+
+def test_readme_parameter_list_is_the_decks():
+    """Every deck variable is listed in the README's parameter section with the deck's default."""
+    import re
+
+    from icedem import deck
+
+    readme = (env.ROOT / "input_decks" / "floe_scale_2d" / "README.md").read_text()
+    section = readme[readme.index("## Parameters"):readme.index("## How to run")]
+    for name, value in deck.defaults("floe_scale_2d").items():
+        if isinstance(value, float):
+            m = re.search(rf"`{name}`\s+([-+0-9.e]+)", section)
+            assert m, name
+            assert float(m.group(1)) == pytest.approx(value, rel=1e-12), name
+        else:
+            assert re.search(rf"`{name}`\s+(\([^)]*default\s+)?`?{re.escape(value)}`?", section), name
