@@ -8,7 +8,7 @@ import re
 import pytest
 
 DRIVERS = ["sweep", "floe_scale", "ridge", "drop_drift", "bench", "lattice", "ensemble", "two_floe",
-           "analysis.readers", "analysis.fit", "analysis.snapshots", "analysis.field",
+           "analysis.readers", "analysis.fit", "analysis.snapshots",
            "analysis.record", "accuracy", "docs_rst"]
 
 # a unit in parentheses: SI units, "-" for dimensionless, or what a count counts

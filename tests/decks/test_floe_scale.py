@@ -8,7 +8,6 @@ import pytest
 from decks_util import FLOE_SCALE_STYLES, require_styles, run_deck_file
 from icedem import env, floe_scale
 from icedem import floe_scale_field as fsf
-from icedem.analysis import field
 from icedem.analysis import fit as fitmod
 
 TINY_FIELD = {"Lx": 500.0, "Ly": 500.0, "concentration": 0.7}
@@ -57,15 +56,6 @@ def test_chord_width_is_self_consistent():
     # another exponent n: delta_f = K W h^(n-1)/E
     w = floe_scale.chord_width(kic, E, spec, 1.15)
     assert w == pytest.approx(2 * np.sqrt(2 * rstar * kic * w * h ** 0.15 / E), rel=1e-12)
-
-
-def test_localisation_index_of_a_shear_band():
-    """A band that takes all the strain gives a large index; a uniform strain gives 1."""
-    y0 = np.linspace(0, 100, 1001)
-    res = field.localisation(y0, -0.1 * y0, bands=10)
-    assert res["localisation_index"] == pytest.approx(1.0, rel=1e-6)
-    res = field.localisation(y0, -np.clip(y0 - 40, 0, 10) * 0.5, bands=10)
-    assert res["localisation_index"] > 3
 
 
 def test_field_is_irregular_and_does_not_overlap():

@@ -6,7 +6,6 @@ Each step has a command-line entry point (``python -m icedem.analysis.<step> --h
 * :mod:`~icedem.analysis.record`    a two-floe record: peak force, post-failure force, stages
 * :mod:`~icedem.analysis.fit`       K_Ic from peak force against thickness, F = K h^(3/2)
 * :mod:`~icedem.analysis.snapshots` pictures of dump frames, coloured by broken bonds
-* :mod:`~icedem.analysis.field`     floe-scale field: band strain across the compression axis
 * :mod:`~icedem.analysis.localisation` floe-scale field: direction-independent localisation
   measures (D2min, ridged volume, failed-contact clustering) with nulls (a library, no CLI)
 """
