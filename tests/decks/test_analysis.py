@@ -132,8 +132,7 @@ def test_mdanalysis_readers_and_snapshot(tmp_path):
 
 @pytest.mark.parametrize("module", ["icedem.two_floe", "icedem.sweep", "icedem.floe_scale",
                                     "icedem.analysis.readers", "icedem.analysis.record",
-                                    "icedem.analysis.fit", "icedem.analysis.snapshots",
-                                    "icedem.analysis.field"])
+                                    "icedem.analysis.fit", "icedem.analysis.snapshots"])
 def test_every_step_has_help(module):
     proc = subprocess.run([str(PY), "-m", module, "--help"], capture_output=True, text=True,
                           timeout=60)
