@@ -20,6 +20,7 @@ import csv
 import json
 import sys
 import time
+import zlib
 from pathlib import Path
 
 import numpy as np
@@ -117,9 +118,11 @@ def frame_at(frames, step):
     return frames[min(k, len(frames) - 1)]
 
 
-def analyse_seed(sdir: Path, widths, rng) -> list:
+def analyse_seed(sdir: Path, widths) -> list:
     """Rows of runs.csv for one seed: each run over window B (jamming to the end) and window A
-    (jamming to the last frame where the no-failure control is valid)."""
+    (jamming to the last frame where the no-failure control is valid). The clustering nulls of
+    each run and window draw from their own generator, seeded by (seed, run name, window), so a
+    row does not depend on which other runs exist."""
     data = {}
     for wd in sorted(sdir.glob("*/summary.txt")):
         wd = wd.parent
@@ -138,6 +141,7 @@ def analyse_seed(sdir: Path, widths, rng) -> list:
             ref, last = frame_at(frames, jam), frame_at(frames, end)
             if last["step"] <= ref["step"]:
                 continue
+            rng = np.random.default_rng([int(sdir.name[4:]), zlib.crc32(name.encode()), ord(window)])
             m = loc.measures(ref, last, frames[0], d["contacts"].get(last["step"]), rng)
             o = d["overlap"][(d["overlap"][:, 0] >= 0) & (d["overlap"][:, 0] <= last["step"])]
             k = int(np.searchsorted(rec["step"], last["step"]))
@@ -431,7 +435,7 @@ def main(argv=None) -> int:
             walls[f"seed{seed}/{name}"] = wall = run_once(sdir / name, v, args.nprocs)
             print(f"  seed {seed} {name}: {'done' if wall == 0 else f'{wall:.0f} s'}", flush=True)
         if (sdir / "none" / "summary.txt").exists():
-            rows += analyse_seed(sdir, args.widths, np.random.default_rng(seed))
+            rows += analyse_seed(sdir, args.widths)
     write_csv(rows, out / "runs.csv")
     dec = decision(read_csv(out / "runs.csv"))
     doc = {"K_Ic": kic, "exponent": n, "E": E, "W0": W0, "seeds": args.seeds, "widths": args.widths,
