@@ -280,6 +280,35 @@ ICEDEM_HOT BeamRates3 beam_rates_3d(const BeamKinematics3 &k, const Vec3 &v, con
   return r;
 }
 
+// The damping loads alone (see beam_loads_3d): axial c_a du, torsion c_t dphi, and the bending
+// modes' symmetric c_s L0^2/4 (dth1+dth2) and antisymmetric c_r (dth2-dth1) parts, which act as
+// M1 = sym - anti and M2 = sym + anti.
+struct BeamDampingLoads3 {
+  double N = 0.0, T = 0.0;
+  Vec3 sym, anti;
+};
+
+ICEDEM_HOT BeamDampingLoads3 beam_damping_loads_3d(const BeamRates3 &r, const BeamDamping &c, double L0)
+{
+  BeamDampingLoads3 d;
+  d.N = c.c_a * r.du;
+  d.T = c.c_t * r.dphi;
+  d.sym = (0.25 * c.c_s * L0 * L0) * (r.dth1 + r.dth2);
+  d.anti = c.c_r * (r.dth2 - r.dth1);
+  return d;
+}
+
+// the damping loads as generalised loads (for their forces and torques: beam_action_3d)
+ICEDEM_HOT BeamLoads3 as_loads(const BeamDampingLoads3 &d)
+{
+  BeamLoads3 l;
+  l.N = d.N;
+  l.T = d.T;
+  l.M1 = d.sym - d.anti;
+  l.M2 = d.sym + d.anti;
+  return l;
+}
+
 // Elastic plus damping loads. Bending stiffness: the height-plane constants (I_h) on all of th_i,
 // and for a rectangle the difference (I_w - I_h) on the components s_i = th_i . b1 (rotation about
 // the section's height axis: bending in the width plane). With dU = m_i ds_i, m_i = dkd s_i + dko s_j,
@@ -291,8 +320,9 @@ ICEDEM_HOT BeamLoads3 beam_loads_3d(const BeamKinematics3 &k, const BeamRates3 &
                                 const BeamDamping &c, double L0, bool isotropic)
 {
   BeamLoads3 l;
-  l.N = s.k_a * k.u + c.c_a * r.du;
-  l.T = s.k_t * k.phi + c.c_t * r.dphi;
+  const BeamDampingLoads3 d = beam_damping_loads_3d(r, c, L0);
+  l.N = s.k_a * k.u + d.N;
+  l.T = s.k_t * k.phi + d.T;
   l.M1 = s.kd_h * k.th1 + s.ko_h * k.th2;
   l.M2 = s.ko_h * k.th1 + s.kd_h * k.th2;
   if (!isotropic) {
@@ -303,10 +333,8 @@ ICEDEM_HOT BeamLoads3 beam_loads_3d(const BeamKinematics3 &k, const BeamRates3 &
     l.M2 = l.M2 + m2 * k.b1;
     l.tq1x = -cross(k.b1, m1 * k.th1 + m2 * k.th2);
   }
-  const Vec3 sym = (0.25 * c.c_s * L0 * L0) * (r.dth1 + r.dth2);
-  const Vec3 anti = c.c_r * (r.dth2 - r.dth1);
-  l.M1 = l.M1 + sym - anti;
-  l.M2 = l.M2 + sym + anti;
+  l.M1 = l.M1 + d.sym - d.anti;
+  l.M2 = l.M2 + d.sym + d.anti;
   return l;
 }
 
@@ -358,18 +386,42 @@ struct BeamLoads2 {
   double N = 0.0, M1 = 0.0, M2 = 0.0;
 };
 
+// The damping loads alone: axial c_a du, and the symmetric and antisymmetric bending parts
+// (M1 = sym - anti, M2 = sym + anti)
+struct BeamDampingLoads2 {
+  double N = 0.0, sym = 0.0, anti = 0.0;
+};
+
+ICEDEM_HOT BeamDampingLoads2 beam_damping_loads_2d(const BeamKinematics2 &k, double vx, double vy, double w1,
+                                                double w2, const BeamDamping &c, double L0)
+{
+  BeamDampingLoads2 d;
+  const double du = k.ex * vx + k.ey * vy;
+  const double dbeta = (k.ex * vy - k.ey * vx) * k.invL;
+  const double dth1 = w1 - dbeta, dth2 = w2 - dbeta;
+  d.sym = 0.25 * c.c_s * L0 * L0 * (dth1 + dth2);
+  d.anti = c.c_r * (dth2 - dth1);
+  d.N = c.c_a * du;
+  return d;
+}
+
+ICEDEM_HOT BeamLoads2 as_loads(const BeamDampingLoads2 &d)
+{
+  BeamLoads2 l;
+  l.N = d.N;
+  l.M1 = d.sym - d.anti;
+  l.M2 = d.sym + d.anti;
+  return l;
+}
+
 ICEDEM_HOT BeamLoads2 beam_loads_2d(const BeamKinematics2 &k, double vx, double vy, double w1, double w2,
                                 const BeamStiffness &s, const BeamDamping &c, double L0)
 {
   BeamLoads2 l;
-  const double du = k.ex * vx + k.ey * vy;
-  const double dbeta = (k.ex * vy - k.ey * vx) * k.invL;
-  const double dth1 = w1 - dbeta, dth2 = w2 - dbeta;
-  const double sym = 0.25 * c.c_s * L0 * L0 * (dth1 + dth2);
-  const double anti = c.c_r * (dth2 - dth1);
-  l.N = s.k_a * k.u + c.c_a * du;
-  l.M1 = s.kd_h * k.th1 + s.ko_h * k.th2 + sym - anti;
-  l.M2 = s.ko_h * k.th1 + s.kd_h * k.th2 + sym + anti;
+  const BeamDampingLoads2 d = beam_damping_loads_2d(k, vx, vy, w1, w2, c, L0);
+  l.N = s.k_a * k.u + d.N;
+  l.M1 = s.kd_h * k.th1 + s.ko_h * k.th2 + d.sym - d.anti;
+  l.M2 = s.ko_h * k.th1 + s.kd_h * k.th2 + d.sym + d.anti;
   return l;
 }
 

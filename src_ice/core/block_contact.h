@@ -40,6 +40,13 @@ struct BlockForces {
   double energy = 0.0;           // elastic energy: normal 0.5 f_e^2/k_n plus tangential spring
   bool on_cap = false, sliding = false;
   bool on_core = false;          // the intact core carries the normal load
+  // the dissipative parts (docs/compute_ice_energy.md): the force on a of the normal dashpot
+  // (the total normal force less its elastic part) and of the tangential dashpot, the torques on
+  // a and b of the tangential dashpot and the rolling resistance; with advance, the energy this
+  // step's plastic and Coulomb corrections removed, and the tangential spring's energy before
+  // the step (the spring's energy after it is in energy)
+  Vec3 f_damp_n, f_damp_t, tq_damp_a, tq_damp_b;
+  double plastic_work = 0.0, slip_work = 0.0, spring_before = 0.0, spring_after = 0.0;
 };
 
 // delta_c = core d_min, d_min = 2 min(r_a, r_b): the overlap where the intact core takes over
@@ -75,32 +82,46 @@ inline BlockForces block_contact(const BlockCoeff &c, const BlockPair &p, BlockH
   const double kn = block_normal_stiffness(c.E, p.ra, p.rb);
   const double gn = dashpot(c.zeta, kn, p.meff);
   const double fdamp = -gn * vn;
-  double energy_n;
+  double energy_n, f_elastic;
   if (PLASTIC) {
     const double fcap = block_force_cap(c, p);
     double delta_p = h.delta_p;
     const double fe = plastic_normal(kn, p.delta, fcap, delta_p, out.on_cap);
     out.fn = capped_normal(fe, fdamp, fcap);
     energy_n = 0.5 * fe * fe / kn;
+    f_elastic = fe;
     if (CORE) {
       const double excess = p.delta - block_core_overlap(c, p);
       if (excess > 0.0 && kn * excess > fe) {
         out.fn = std::max(out.fn, kn * excess + fdamp);
         energy_n = 0.5 * kn * excess * excess;
+        f_elastic = kn * excess;
         out.on_core = true;
       }
+    }
+    // the cap's crushing dissipates; while the intact core carries the load the contact is elastic
+    if (advance && !out.on_core && delta_p > h.delta_p) {
+      const double delta_prev = previous_overlap(p.ra, p.rb, (1.0 / p.rinv) * p.n, p.dv, dt);
+      const double fe_prev = std::max(0.0, kn * (delta_prev - h.delta_p));
+      out.plastic_work = plastic_increment_work(fe_prev, fe, delta_p - h.delta_p);
     }
     if (advance) h.delta_p = delta_p;
   } else {
     out.fn = kn * p.delta + fdamp;
     energy_n = 0.5 * kn * p.delta * p.delta;
+    f_elastic = kn * p.delta;
   }
   out.f = out.fn * p.n;
+  out.f_damp_n = (out.fn - f_elastic) * p.n;
   double energy_t = 0.0;
   if (FRICTION) {
     const Vec3 vt = tangential_velocity(p.dv, p.wa, p.wb, p.ra, p.rb, p.n);
-    Vec3 xi = h.xi;
-    if (advance) xi = rotate_spring(xi, p.n) + dt * vt;
+    Vec3 xi = h.xi, xi_prev = h.xi;
+    if (advance) {
+      xi_prev = rotate_spring(xi, p.n);
+      xi = xi_prev + dt * vt;
+    }
+    const Vec3 xi_trial = xi;
     const double kt = c.ktr * kn;
     const double gt = gn * c.sqrt_ktr;    // = dashpot(zeta, kt, meff)
     const Vec3 ft = coulomb_friction(xi, vt, kt, gt, c.mu, out.fn, out.sliding);
@@ -108,13 +129,25 @@ inline BlockForces block_contact(const BlockCoeff &c, const BlockPair &p, BlockH
     const Vec3 nxft = cross(p.n, ft);
     out.torque_a = -p.ra * nxft;
     out.torque_b = -p.rb * nxft;
-    energy_t = 0.5 * kt * dot(xi, xi);
-    if (advance) h.xi = xi;
+    energy_t = spring_energy(kt, xi);
+    // f_t = -k_t xi - gamma_t v_t, sliding or not (coulomb_friction resets xi to match)
+    out.f_damp_t = -gt * vt;
+    const Vec3 nxfd = cross(p.n, out.f_damp_t);
+    out.tq_damp_a = -p.ra * nxfd;
+    out.tq_damp_b = -p.rb * nxfd;
+    if (advance) {
+      if (out.sliding) out.slip_work = slip_increment_work(kt, xi_prev, xi, xi_trial);
+      out.spring_before = spring_energy(kt, h.xi);
+      out.spring_after = energy_t;
+      h.xi = xi;
+    }
   }
   if (ROLLING) {
     const Vec3 mr = rolling_torque(p.wa - p.wb, c.mu_roll, effective_radius(p.ra, p.rb), out.fn);
     out.torque_a = out.torque_a + mr;
     out.torque_b = out.torque_b - mr;
+    out.tq_damp_a = out.tq_damp_a + mr;
+    out.tq_damp_b = out.tq_damp_b - mr;
   }
   out.energy = energy_n + energy_t;
   return out;

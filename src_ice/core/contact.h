@@ -62,6 +62,32 @@ inline double plastic_normal(double k, double delta, double f_cap, double &delta
   return std::max(0.0, f_trial);
 }
 
+// The energy a plastic correction dissipates over one step: f_e dδ_p by the trapezoidal rule,
+// (f_prev + f_now) ddelta_p / 2, where the elastic force moved from f_prev to f_now while the
+// offset grew by ddelta_p. It is the work of the force over the step less the change of the
+// elastic energy f_e^2/(2k), both trapezoidal as velocity Verlet's work is (docs/compute_ice_energy.md)
+inline double plastic_increment_work(double f_prev, double f_now, double ddelta_p)
+{
+  return 0.5 * (f_prev + f_now) * ddelta_p;
+}
+
+// The same for a Coulomb slip of the tangential spring: it turned from xi_prev (already rotated
+// into this step's tangent plane) to xi_now while xi_trial - xi_now of it slipped
+inline double slip_increment_work(double kt, const Vec3 &xi_prev, const Vec3 &xi_now, const Vec3 &xi_trial)
+{
+  return 0.5 * kt * dot(xi_prev + xi_now, xi_trial - xi_now);
+}
+
+// The overlap at the last step: the centres moved apart by dt dv over the step (dv = v_a - v_b at
+// the half step, x(n) - x(n-1) = dt v(n-1/2) in velocity Verlet), d = x_a - x_b now
+inline double previous_overlap(double ra, double rb, const Vec3 &d, const Vec3 &dv, double dt)
+{
+  return ra + rb - norm(d - dt * dv);
+}
+
+// U = k_t |xi|^2 / 2: the energy of the tangential history spring
+inline double spring_energy(double kt, const Vec3 &xi) { return 0.5 * kt * dot(xi, xi); }
+
 // Total normal force: f = f_e + gamma * ddelta/dt, capped at f_cap (the force never exceeds
 // sigma_p A) and zero once the elastic part has vanished (the surfaces have separated)
 inline double capped_normal(double f_e, double f_damp, double f_cap)

@@ -41,6 +41,13 @@ struct FloeForces {
   double fn = 0.0, energy = 0.0;
   double area_growth = 0.0;     // growth of a failed contact's overlap area this step (ridging)
   bool failed = false, sliding = false;    // the state after this evaluation
+  // the dissipative parts, as for the block contact (core/block_contact.h): the force on a of the
+  // normal and the tangential dashpot, the latter's torques about z on a and b; with advance, the
+  // energy the slip surface's cap (at failure: down from the intact contact) and the Coulomb
+  // corrections removed, and the tangential spring's energy before and after the step
+  Vec3 f_damp_n, f_damp_t;
+  double tz_damp_a = 0.0, tz_damp_b = 0.0;
+  double slip_surface_work = 0.0, slip_work = 0.0, spring_before = 0.0, spring_after = 0.0;
 };
 
 // The floe contact (Damsgaard, Sergienko & Adcroft 2021): elastic, k_n = E h_min, with Coulomb
@@ -61,12 +68,17 @@ inline FloeForces floe_contact(const FloeCoeff &c, const FloePair &p, FloeHistor
   double delta_p = h.delta_p, area_prev = h.area, tfail = h.tfail;
   const double ffail = c.K_Ic > 0.0 ? floe_failure_force(c.K_Ic, p.ha, p.hb) : DBL_MAX;
 
-  Vec3 xi, vt;
+  Vec3 xi, vt, xi_prev, xi_trial;
   double kt = 0.0, gt = 0.0;
   if (FRICTION) {
     vt = tangential_velocity(p.dv, Vec3{0.0, 0.0, p.wa}, Vec3{0.0, 0.0, p.wb}, p.ra, p.rb, p.n);
     xi = h.xi;
-    if (advance) xi = rotate_spring(xi, p.n) + dt * vt;
+    xi_prev = h.xi;
+    if (advance) {
+      xi_prev = rotate_spring(xi, p.n);
+      xi = xi_prev + dt * vt;
+    }
+    xi_trial = xi;
     kt = c.ktr * kn;
     gt = dashpot(c.zeta, kt, p.meff);
   }
@@ -110,8 +122,14 @@ inline FloeForces floe_contact(const FloeCoeff &c, const FloePair &p, FloeHistor
       fcap = floe_post_failure_cap(phi, fslip, ffail);
     }
     bool on_cap;
+    const double delta_p_before = delta_p;
     fe = plastic_normal(kn, p.delta, fcap, delta_p, on_cap);
     fn = capped_normal(fe, fdamp, fcap);
+    if (advance && delta_p > delta_p_before) {
+      const double delta_prev = previous_overlap(p.ra, p.rb, p.r * p.n, p.dv, dt);
+      const double fe_prev = std::max(0.0, kn * (delta_prev - delta_p_before));
+      out.slip_surface_work = plastic_increment_work(fe_prev, fe, delta_p - delta_p_before);
+    }
     if (FRICTION) ft = coulomb_friction(xi, vt, kt, gt, c.mu, fn, out.sliding);
     if (RIDGE) {
       const double grow = area - area_prev;
@@ -130,6 +148,19 @@ inline FloeForces floe_contact(const FloeCoeff &c, const FloePair &p, FloeHistor
   }
   out.energy = 0.5 * fe * fe / kn + (FRICTION ? 0.5 * kt * dot(xi, xi) : 0.0);
   out.failed = failed;
+  out.f_damp_n = (fn - fe) * p.n;
+  if (FRICTION) {
+    // f_t = -k_t xi - gamma_t v_t, sliding or not (coulomb_friction resets xi to match)
+    out.f_damp_t = -gt * vt;
+    const double nxfd = p.n.x * out.f_damp_t.y - p.n.y * out.f_damp_t.x;
+    out.tz_damp_a = -p.ra * nxfd;
+    out.tz_damp_b = -p.rb * nxfd;
+    if (advance) {
+      out.spring_before = spring_energy(kt, h.xi);
+      out.spring_after = spring_energy(kt, xi);
+      out.slip_work = slip_increment_work(kt, xi_prev, xi, xi_trial);
+    }
+  }
   if (advance) {
     if (FRICTION) h.xi = xi;
     h.delta_p = delta_p;

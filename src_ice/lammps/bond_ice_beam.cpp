@@ -12,6 +12,7 @@
 
 #include "core/beam.h"
 #include "fix_ice_store.h"
+#include "fix_ice_energy.h"
 #include "fix_ice_velocities.h"
 #include "ice_cite.h"
 #include "ice_param.h"
@@ -311,6 +312,10 @@ void BondIceBeam::init_style()
   for (auto *f : modify->get_fix_by_style("^ice/beam/breaks$"))
     if (auto *b = dynamic_cast<IceBreakListener *>(f)) breaks.push_back(b);
   velocities = damp_flag ? FixIceVelocities::use(lmp, "Bond style ice/beam") : nullptr;
+  ledger = FixIceEnergy::find(lmp);
+  if (ledger && damp_flag && force->newton_bond)
+    error->all(FLERR, "Bond style ice/beam: compute ice/energy counts the bonds' damping with newton_bond "
+               "off only (each owner tallies its own atoms): use 'newton on off'");
   if (update->whichflag == 1) check_orientation_integration();
 
   nslot = -1;    // remap the bond list at the first compute

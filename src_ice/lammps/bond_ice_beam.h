@@ -95,6 +95,7 @@ class BondIceBeam : public Bond, public IceBreakSource {
 
   class FixIceStore *store = nullptr;
   class FixIceVelocities *velocities = nullptr;    // with damping: the velocities of the last evaluation
+  class FixIceEnergy *ledger = nullptr;            // compute ice/energy's ledger, or none (found at init)
   double **vel = nullptr, **omg = nullptr;          // velocities the dashpots see this evaluation
   std::vector<IceBreakListener *> breaks;   // every fix ice/beam/breaks, told of each break
 

@@ -7,6 +7,7 @@
 #include "bond_ice_beam.h"
 #include "bond_ice_beam_kernel.h"
 
+#include "fix_ice_energy.h"
 #include "fix_ice_store.h"
 #include "fix_ice_velocities.h"
 #include "ice_dispatch.h"
@@ -146,10 +147,17 @@ ICEDEM_HOT void BondIceBeam::eval_body(int eflag)
 
     Eval e;
     evaluate<DIM3, DAMP, BREAK>(s, x[a], x[b], orient[a], orient[b], v[a], v[b], omega[a], omega[b], iso, e,
-                                EVFLAG && eflag);
+                                EVFLAG && eflag, DAMP && ledger);
     if (BREAK) {
       const double ratio = icedem::failure_ratio(e.stress, inv_sigma_t[type], inv_tau_s[type]);
       if (icedem::beam_breaks(ratio)) {
+        // the elastic energy the bond takes with it, counted by the lower-ID atom's owner
+        if (ledger && (j < nlocal || i_first)) {
+          Eval at_break;
+          evaluate<DIM3, DAMP, BREAK>(s, x[a], x[b], orient[a], orient[b], v[a], v[b], omega[a], omega[b], iso,
+                                      at_break, true);
+          ledger->add(FixIceEnergy::BOND_BREAK, at_break.energy);
+        }
         break_bond(n, ratio);
         continue;
       }
@@ -173,6 +181,10 @@ ICEDEM_HOT void BondIceBeam::eval_body(int eflag)
       torque[j][0] += tqj[0];
       torque[j][1] += tqj[1];
       torque[j][2] += tqj[2];
+    }
+    if (DAMP && ledger) {    // the dashpots' forces on owned atoms (compute ice/energy)
+      ledger->add_work(FixIceEnergy::WORK_BOND, i, sgn * e.fd1, i_first ? e.tqd1 : e.tqd2);
+      if (j < nlocal) ledger->add_work(FixIceEnergy::WORK_BOND, j, -sgn * e.fd1, i_first ? e.tqd2 : e.tqd1);
     }
     if (EVFLAG)
       ev_tally_xyz(i, j, nlocal, newton_bond, e.energy, fi0, fi1, fi2, x[i][0] - x[j][0], x[i][1] - x[j][1],

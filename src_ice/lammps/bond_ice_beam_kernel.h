@@ -50,6 +50,9 @@ struct Eval {
   icedem::BeamStress stress;                            // sigma, tau, largest end moment, shear force
   double f1[3] = {0.0, 0.0, 0.0};                       // force on particle 1 (lower tag)
   double tq1[3] = {0.0, 0.0, 0.0}, tq2[3] = {0.0, 0.0, 0.0};
+  // with want_damping: the damping loads' share of the force on 1 and of the torques
+  // (compute ice/energy, docs/compute_ice_energy.md)
+  Vec3 fd1, tqd1, tqd2;
 };
 
 /* ----------------------------------------------------------------------
@@ -60,7 +63,7 @@ struct Eval {
 template <int DIM3, int DAMP, int STRESS>
 ICEDEM_HOT void evaluate(const double *s, const double *x1, const double *x2, const double *q1, const double *q2,
                      const double *v1, const double *v2, const double *w1, const double *w2, bool iso,
-                     Eval &out, bool want_energy)
+                     Eval &out, bool want_energy, bool want_damping = false)
 {
   const double L0 = s[BondIceBeam::R0];
   const icedem::BeamStiffness k = stiffness_of(s);
@@ -90,6 +93,12 @@ ICEDEM_HOT void evaluate(const double *s, const double *x1, const double *x2, co
     out.tq1[0] = act.tq1.x, out.tq1[1] = act.tq1.y, out.tq1[2] = act.tq1.z;
     out.tq2[0] = act.tq2.x, out.tq2[1] = act.tq2.y, out.tq2[2] = act.tq2.z;
     if (want_energy) out.energy = icedem::beam_energy_3d(kin, k, iso);
+    if (DAMP && want_damping) {
+      const icedem::BeamAction3 d = icedem::beam_action_3d(kin, icedem::as_loads(icedem::beam_damping_loads_3d(rates, c, L0)));
+      out.fd1 = d.F1;
+      out.tqd1 = d.tq1;
+      out.tqd2 = d.tq2;
+    }
   } else {
     const double dx = x2[0] - x1[0], dy = x2[1] - x1[1];
     double a1x, a1y, a2x, a2y;
@@ -114,6 +123,12 @@ ICEDEM_HOT void evaluate(const double *s, const double *x1, const double *x2, co
     out.tq1[2] = -l.M1;
     out.tq2[2] = -l.M2;
     if (want_energy) out.energy = icedem::beam_energy_2d(kin, k);
+    if (DAMP && want_damping) {
+      const icedem::BeamLoads2 d = icedem::as_loads(icedem::beam_damping_loads_2d(kin, vx, vy, om1, om2, c, L0));
+      icedem::beam_action_2d(kin, d, out.fd1.x, out.fd1.y);
+      out.tqd1.z = -d.M1;
+      out.tqd2.z = -d.M2;
+    }
   }
 }
 

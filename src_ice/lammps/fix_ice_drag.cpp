@@ -4,6 +4,7 @@
 
 #include "fix_ice_drag.h"
 
+#include "fix_ice_energy.h"
 #include "fix_ice_velocities.h"
 #include "ice_cite.h"
 #include "ice_dispatch.h"
@@ -104,6 +105,7 @@ void FixIceDrag::init()
 {
   if (utils::strmatch(update->integrate_style, "^respa"))
     error->all(FLERR, "{} does not support run_style respa", STYLE);
+  ledger = FixIceEnergy::find(lmp);
   rho_w.init(lmp);
   cd.init(lmp);
   level.init(lmp);
@@ -290,11 +292,13 @@ void FixIceDrag::apply_terms(bool setup)
     if (AIR && h < extent && p.cd_a > 0.0 && p.rho_a > 0.0) add_form(p.wind, p.rho_a, p.cd_a, extent - h);
 
     const double dt_over_m = dt_kick * ftm2v / m;
+    double fdrag[3] = {0.0, 0.0, 0.0}, tdrag[3] = {0.0, 0.0, 0.0};
     for (int k = 0; k < ncomp; k++) {
       if (gsum[k] == 0.0) continue;
       const double fd = icedem::implicit_drag(vi[k], f[i][k], gsum[k], ssum[k], dt_over_m);
       f[i][k] += fd;
       total[k] += fd;
+      fdrag[k] = fd;
     }
 
     if (ROT) {
@@ -311,8 +315,14 @@ void FixIceDrag::apply_terms(bool setup)
           for (int k = k0; k < 3; k++) {
             const double td = icedem::implicit_drag(wi[k], torque[i][k], gamma, 0.0, dt_over_i);
             torque[i][k] += td;
+            tdrag[k] = td;
           }
       }
+    }
+    if (ledger) {    // the drag's force and torque on i (compute ice/energy)
+      const icedem::Vec3 fv = icedem::from_array(fdrag), tv = icedem::from_array(tdrag);
+      if (setup) ledger->add_setup_work(FixIceEnergy::WORK_DRAG, i, fv, tv);
+      else ledger->add_work(FixIceEnergy::WORK_DRAG, i, fv, tv);
     }
   }
   reduced = false;

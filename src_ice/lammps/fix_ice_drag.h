@@ -48,6 +48,7 @@ class FixIceDrag : public FixIceWater {
   IceParam rho_air, cd_air, wind[3], skin_ch, rot_cr;
   bool air = false, skin = false, rotational = false;
   FixIceVelocities *velocities = nullptr;    // the velocities of the last evaluation (setup)
+  class FixIceEnergy *ledger = nullptr;      // compute ice/energy's ledger, or none (found at init)
   double total[3] = {0.0, 0.0, 0.0};
   double total_all[3] = {0.0, 0.0, 0.0};
   bool reduced = false;

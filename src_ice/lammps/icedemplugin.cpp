@@ -13,8 +13,10 @@
 #include "fix_ice_guard.h"
 #include "bond_ice_beam.h"
 #include "compute_ice_beam_local.h"
+#include "compute_ice_energy.h"
 #include "compute_ice_timestep.h"
 #include "fix_ice_beam_breaks.h"
+#include "fix_ice_energy.h"
 #include "fix_ice_store.h"
 #include "fix_ice_velocities.h"
 #include "pair_ice_contact.h"
@@ -75,11 +77,13 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   const Registrar reg{reinterpret_cast<lammpsplugin_regfunc>(regfunc), lmp, handle};
   reg.with_args<FixIceStore>("fix", "ICE/STORE", "internal per-atom store of IceDEM bond and contact state");
   reg.with_args<FixIceVelocities>("fix", "ICE/VELOCITIES", "internal record of the velocities of the last force evaluation");
+  reg.with_args<FixIceEnergy>("fix", "ICE/ENERGY", "internal ledger of the energy each IceDEM style dissipates");
   reg.with_args<FixIceBuoyancy>("fix", "ice/buoyancy", "Archimedes force on partly submerged ice particles");
   reg.with_args<FixIceDrag>("fix", "ice/drag", "implicit quadratic water and air drag on ice particles");
   reg.with_lmp<BondIceBeam>("bond", "ice/beam", "breakable co-rotational beam bond between bpm/sphere particles");
   reg.with_args<ComputeIceTimestep>("compute", "ice/timestep", "critical time step of the ice/beam lattice");
   reg.with_args<ComputeIceBeamLocal>("compute", "ice/beam/local", "per-bond stress ratio and loads of ice/beam bonds");
+  reg.with_args<ComputeIceEnergy>("compute", "ice/energy", "energy dissipated by each IceDEM mechanism, cumulative");
   reg.with_args<FixIceBeamBreaks>("fix", "ice/beam/breaks", "count and record of broken ice/beam bonds");
   reg.with_args<FixIceGuard>("fix", "ice/guard", "run guard: stops on NaN, runaway kinetic energy and overlaps beyond the pair law's bound");
   reg.with_lmp<PairIceContact>("pair", "ice/contact", "ice-block contact: elastic-plastic normal force, Coulomb friction with history");

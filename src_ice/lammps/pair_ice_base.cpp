@@ -6,6 +6,7 @@
 #include "pair_ice_base.h"
 
 #include "contact_history.h"
+#include "fix_ice_energy.h"
 #include "fix_ice_velocities.h"
 #include "ice_param.h"
 #include "core/contact.h"
@@ -181,6 +182,7 @@ void PairIceBase::mix(int i, int j)
 void PairIceBase::check_common(int need_dimension)
 {
   const std::string &s = style_name;
+  ledger = FixIceEnergy::find(lmp);
   if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
     error->all(FLERR,
                "Pair style {} requires per-atom radius, mass, omega and torque: use atom_style "

@@ -65,6 +65,9 @@ class PairIceBase : public Pair {
   double *maxrad = nullptr;
 
   ContactHistory *history = nullptr;
+  class FixIceEnergy *ledger = nullptr;    // compute ice/energy's ledger, or none (found at init)
+  int plastic_term = 0;     // the ledger's term of the law's plastic work (FixIceEnergy::Term)
+  int spring_carrier = 0;   // the ledger's slot of this style's tangential springs (FixIceEnergy::Carrier)
   class FixIceVelocities *velocities = nullptr;  // the velocities of the last evaluation
   double **vel = nullptr, **omg = nullptr;  // velocities the dashpots see (atom->v, or saved ones at setup)
   void prepare_velocities();
@@ -113,10 +116,15 @@ class PairIceBase : public Pair {
   };
   // what a law returns: the force on a (-f on b), the torques on a and b, the elastic energy, and
   // the states the counters count (marked: plastic for ice/contact, failed for ice/floe)
+  // and its dissipative parts for compute ice/energy (core/block_contact.h, BlockForces): the
+  // dashpots' forces on a and torques on a and b, and, advancing, the energy of this step's
+  // plastic (or slip-surface) and Coulomb corrections and the tangential spring before and after
   struct Action {
     icedem::Vec3 f, tq_a, tq_b;
     double energy = 0.0;
     bool marked = false, sliding = false;
+    icedem::Vec3 f_damp_n, f_damp_t, tq_damp_a, tq_damp_b;
+    double plastic_work = 0.0, slip_work = 0.0, spring_before = 0.0, spring_after = 0.0;
   };
   struct Counts {
     double contacts = 0.0, marked = 0.0, sliding = 0.0;

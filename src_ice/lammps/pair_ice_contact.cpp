@@ -6,6 +6,7 @@
 #include "pair_ice_contact.h"
 
 #include "contact_history.h"
+#include "fix_ice_energy.h"
 #include "ice_cite.h"
 #include "ice_dispatch.h"
 #include "ice_param.h"
@@ -34,6 +35,8 @@ PairIceContact::PairIceContact(LAMMPS *lmp) :
     PairIceBase(lmp, "ice/contact", "ICE_CONTACT_HISTORY", H_NHIST, PLASTIC_PRESSURE)
 {
   IceCite::add(lmp, IceCite::BLOCK_CONTACT);
+  plastic_term = FixIceEnergy::PLASTIC;
+  spring_carrier = FixIceEnergy::CONTACT_SPRINGS;
 }
 
 PairIceContact::~PairIceContact()
@@ -186,8 +189,22 @@ template <int FRICTION, int PLASTIC, int ROLLING, int CORE, int BONDS> void Pair
         hs[H_PLASTIC] = out.on_cap ? 1.0 : 0.0;
         hs[H_SLIDING] = out.sliding ? 1.0 : 0.0;
       }
-    return Action{out.f, out.torque_a, out.torque_b, out.energy, PLASTIC && out.on_cap,
-                  FRICTION && out.sliding};
+    Action act;
+    act.f = out.f;
+    act.tq_a = out.torque_a;
+    act.tq_b = out.torque_b;
+    act.energy = out.energy;
+    act.marked = PLASTIC && out.on_cap;
+    act.sliding = FRICTION && out.sliding;
+    act.f_damp_n = out.f_damp_n;
+    act.f_damp_t = out.f_damp_t;
+    act.tq_damp_a = out.tq_damp_a;
+    act.tq_damp_b = out.tq_damp_b;
+    act.plastic_work = out.plastic_work;
+    act.slip_work = out.slip_work;
+    act.spring_before = out.spring_before;
+    act.spring_after = out.spring_after;
+    return act;
   });
   pvector[0] = n.contacts;
   pvector[1] = n.marked;

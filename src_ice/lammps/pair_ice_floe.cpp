@@ -5,6 +5,7 @@
 #include "pair_ice_floe.h"
 
 #include "contact_history.h"
+#include "fix_ice_energy.h"
 #include "ice_cite.h"
 #include "ice_dispatch.h"
 #include "ice_param.h"
@@ -35,6 +36,8 @@ PairIceFloe::PairIceFloe(LAMMPS *lmp) :
   strength_label = "fracture toughness K_Ic";
   strength_symbol = "K_Ic";
   overlap_exempt_column = 4;    // single()'s failed flag: failed contacts overlap by design
+  plastic_term = FixIceEnergy::FLOE_SLIP;
+  spring_carrier = FixIceEnergy::FLOE_SPRINGS;
   comm_forward = 2;    // thickness, and radius when ridging
 }
 
@@ -276,8 +279,22 @@ template <int FRICTION, int RIDGE, int HEAL, int BONDS> void PairIceFloe::eval_f
         hs[F_AREA] = h.area;
         hs[F_TFAIL] = h.tfail;
       }
-    return Action{out.f, Vec3{0.0, 0.0, out.tz_a}, Vec3{0.0, 0.0, out.tz_b}, out.energy, out.failed,
-                  out.sliding};
+    Action act;
+    act.f = out.f;
+    act.tq_a = Vec3{0.0, 0.0, out.tz_a};
+    act.tq_b = Vec3{0.0, 0.0, out.tz_b};
+    act.energy = out.energy;
+    act.marked = out.failed;
+    act.sliding = out.sliding;
+    act.f_damp_n = out.f_damp_n;
+    act.f_damp_t = out.f_damp_t;
+    act.tq_damp_a = Vec3{0.0, 0.0, out.tz_damp_a};
+    act.tq_damp_b = Vec3{0.0, 0.0, out.tz_damp_b};
+    act.plastic_work = out.slip_surface_work;
+    act.slip_work = out.slip_work;
+    act.spring_before = out.spring_before;
+    act.spring_after = out.spring_after;
+    return act;
   });
 
   // volume-conserving ridging: the plan area each owned floe lost this step is applied at the

@@ -15,10 +15,12 @@
 #include "pair_ice_base.h"
 
 #include "contact_history.h"
+#include "fix_ice_energy.h"
 
 #include "atom.h"
 #include "force.h"
 #include "neigh_list.h"
+#include "update.h"
 
 #include <cmath>
 
@@ -37,6 +39,7 @@ PairIceBase::Counts PairIceBase::contact_loop(Law law)
   const double *special_lj = force->special_lj;
   const int skip = skip_bonded;
   Counts counts;
+  double plastic = 0.0, slip = 0.0, spring_before = 0.0, spring_after = 0.0;    // events, counted once
 
   const int inum = list->inum;
   const int *ilist = list->ilist, *numneigh = list->numneigh;
@@ -112,6 +115,22 @@ PairIceBase::Counts PairIceBase::contact_loop(Law law)
           else torque[j][2] += tj.z;
         }
       }
+      if (ledger) {    // the dashpots' forces on owned atoms; the events from the lower-ID atom's owner
+        const icedem::Vec3 fdn = sgn * act.f_damp_n, fdt = sgn * act.f_damp_t;
+        ledger->add_work(FixIceEnergy::WORK_NORMAL, i, fdn, icedem::Vec3{});
+        if (TORQUE) ledger->add_work(FixIceEnergy::WORK_TANGENTIAL, i, fdt, t.swap ? act.tq_damp_b : act.tq_damp_a);
+        if (j < nlocal) {
+          ledger->add_work(FixIceEnergy::WORK_NORMAL, j, -1.0 * fdn, icedem::Vec3{});
+          if (TORQUE)
+            ledger->add_work(FixIceEnergy::WORK_TANGENTIAL, j, -1.0 * fdt, t.swap ? act.tq_damp_a : act.tq_damp_b);
+        }
+        if (j < nlocal || !t.swap) {
+          plastic += act.plastic_work;
+          slip += act.slip_work;
+          spring_before += act.spring_before;
+          spring_after += act.spring_after;
+        }
+      }
       counts.contacts += w;
       if (act.marked) counts.marked += w;
       if (act.sliding) counts.sliding += w;
@@ -120,6 +139,11 @@ PairIceBase::Counts PairIceBase::contact_loop(Law law)
     }
   }
   if (HISTORY) history->end_step();
+  if (ledger && !update->setupflag) {
+    ledger->add(static_cast<FixIceEnergy::Term>(plastic_term), plastic);
+    ledger->add(FixIceEnergy::TANGENTIAL, slip);
+    ledger->carry_springs(static_cast<FixIceEnergy::Carrier>(spring_carrier), spring_before, spring_after);
+  }
   return counts;
 }
 
