@@ -438,6 +438,12 @@ ICEDEM_HOT double beam_energy_2d(const BeamKinematics2 &k, const BeamStiffness &
   return 0.5 * s.k_a * k.u * k.u + 0.5 * s.kd_h * (k.th1 * k.th1 + k.th2 * k.th2) + s.ko_h * k.th1 * k.th2;
 }
 
+// The elastic energy a bond takes when it breaks at step n: its energy half a step before,
+// U(n) + dt/2 P(n), with P(n) the power its (no longer applied) elastic forces and torques would
+// have at the half-step velocities. Velocity Verlet lets the force of step n-1 act over the half
+// step after it, so that is the energy the lattice no longer holds (docs/compute_ice_energy.md).
+inline double broken_bond_energy(double U, double power, double dt) { return U + 0.5 * dt * power; }
+
 // ---- Failure --------------------------------------------------------------------------------
 // Per-bond section factors of the stresses, computed once with the stiffness: 1/A, c_h/I_h,
 // c_w/I_w, alpha_s/A, c_t/J (the loop multiplies, never divides).

@@ -153,10 +153,13 @@ ICEDEM_HOT void BondIceBeam::eval_body(int eflag)
       if (icedem::beam_breaks(ratio)) {
         // the elastic energy the bond takes with it, counted by the lower-ID atom's owner
         if (ledger && (j < nlocal || i_first)) {
-          Eval at_break;
-          evaluate<DIM3, DAMP, BREAK>(s, x[a], x[b], orient[a], orient[b], v[a], v[b], omega[a], omega[b], iso,
-                                      at_break, true);
-          ledger->add(FixIceEnergy::BOND_BREAK, at_break.energy);
+          Eval el;    // the elastic loads alone, and their power at the half-step velocities
+          evaluate<DIM3, 0, BREAK>(s, x[a], x[b], orient[a], orient[b], v[a], v[b], omega[a], omega[b], iso, el,
+                                   true);
+          double power = 0.0;
+          for (int k = 0; k < 3; k++)
+            power += el.f1[k] * (v[a][k] - v[b][k]) + el.tq1[k] * omega[a][k] + el.tq2[k] * omega[b][k];
+          ledger->add(FixIceEnergy::BOND_BREAK, icedem::broken_bond_energy(el.energy, power, update->dt));
         }
         break_bond(n, ratio);
         continue;

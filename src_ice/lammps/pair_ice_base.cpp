@@ -455,3 +455,11 @@ void PairIceBase::reset_overlap_bound(double value)
     for (int j = 0; j < n; j++) overlap_bound[i][j] = value;
 }
 
+// an advancing evaluation's events into compute ice/energy's ledger
+void PairIceBase::book_events(const Events &events)
+{
+  ledger->add(static_cast<FixIceEnergy::Term>(plastic_term), events.plastic);
+  ledger->add(FixIceEnergy::TANGENTIAL, events.slip);
+  ledger->carry_springs(static_cast<FixIceEnergy::Carrier>(spring_carrier), events.spring_before,
+                        events.spring_after);
+}

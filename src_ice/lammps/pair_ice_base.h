@@ -129,6 +129,12 @@ class PairIceBase : public Pair {
   struct Counts {
     double contacts = 0.0, marked = 0.0, sliding = 0.0;
   };
+  // compute ice/energy's events of one step, counted once over all ranks
+  struct Events {
+    double plastic = 0.0, slip = 0.0, spring_before = 0.0, spring_after = 0.0;
+  };
+  template <bool TORQUE> void tally_dissipation(const Touch &t, const Action &act, bool j_owned, Events &events);
+  void book_events(const Events &events);
   // the loop over the neighbour list of both styles (pair_ice_loop.h); TORQUE: the law has
   // torques; DIM3: 3D (else the plan view: x, y and the spin about z)
   template <bool HISTORY, bool BONDS, bool TORQUE, bool DIM3, class Law> Counts contact_loop(Law law);

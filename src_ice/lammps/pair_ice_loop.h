@@ -39,7 +39,7 @@ PairIceBase::Counts PairIceBase::contact_loop(Law law)
   const double *special_lj = force->special_lj;
   const int skip = skip_bonded;
   Counts counts;
-  double plastic = 0.0, slip = 0.0, spring_before = 0.0, spring_after = 0.0;    // events, counted once
+  Events events;
 
   const int inum = list->inum;
   const int *ilist = list->ilist, *numneigh = list->numneigh;
@@ -115,22 +115,7 @@ PairIceBase::Counts PairIceBase::contact_loop(Law law)
           else torque[j][2] += tj.z;
         }
       }
-      if (ledger) {    // the dashpots' forces on owned atoms; the events from the lower-ID atom's owner
-        const icedem::Vec3 fdn = sgn * act.f_damp_n, fdt = sgn * act.f_damp_t;
-        ledger->add_work(FixIceEnergy::WORK_NORMAL, i, fdn, icedem::Vec3{});
-        if (TORQUE) ledger->add_work(FixIceEnergy::WORK_TANGENTIAL, i, fdt, t.swap ? act.tq_damp_b : act.tq_damp_a);
-        if (j < nlocal) {
-          ledger->add_work(FixIceEnergy::WORK_NORMAL, j, -1.0 * fdn, icedem::Vec3{});
-          if (TORQUE)
-            ledger->add_work(FixIceEnergy::WORK_TANGENTIAL, j, -1.0 * fdt, t.swap ? act.tq_damp_a : act.tq_damp_b);
-        }
-        if (j < nlocal || !t.swap) {
-          plastic += act.plastic_work;
-          slip += act.slip_work;
-          spring_before += act.spring_before;
-          spring_after += act.spring_after;
-        }
-      }
+      if (ledger) tally_dissipation<TORQUE>(t, act, j < nlocal, events);
       counts.contacts += w;
       if (act.marked) counts.marked += w;
       if (act.sliding) counts.sliding += w;
@@ -139,12 +124,29 @@ PairIceBase::Counts PairIceBase::contact_loop(Law law)
     }
   }
   if (HISTORY) history->end_step();
-  if (ledger && !update->setupflag) {
-    ledger->add(static_cast<FixIceEnergy::Term>(plastic_term), plastic);
-    ledger->add(FixIceEnergy::TANGENTIAL, slip);
-    ledger->carry_springs(static_cast<FixIceEnergy::Carrier>(spring_carrier), spring_before, spring_after);
-  }
+  if (ledger && !update->setupflag) book_events(events);
   return counts;
+}
+
+// compute ice/energy: the dashpots' forces and torques on the owned atoms of the pair, and its
+// events, counted by the owner of the lower-ID atom (i is it, or j is owned too)
+template <bool TORQUE>
+void PairIceBase::tally_dissipation(const Touch &t, const Action &act, bool j_owned, Events &events)
+{
+  const double sgn = t.swap ? -1.0 : 1.0;
+  const icedem::Vec3 fdn = sgn * act.f_damp_n, fdt = sgn * act.f_damp_t;
+  ledger->add_work(FixIceEnergy::WORK_NORMAL, t.i, fdn, icedem::Vec3{});
+  if (TORQUE) ledger->add_work(FixIceEnergy::WORK_TANGENTIAL, t.i, fdt, t.swap ? act.tq_damp_b : act.tq_damp_a);
+  if (j_owned) {
+    ledger->add_work(FixIceEnergy::WORK_NORMAL, t.j, -1.0 * fdn, icedem::Vec3{});
+    if (TORQUE) ledger->add_work(FixIceEnergy::WORK_TANGENTIAL, t.j, -1.0 * fdt, t.swap ? act.tq_damp_a : act.tq_damp_b);
+  }
+  if (j_owned || !t.swap) {
+    events.plastic += act.plastic_work;
+    events.slip += act.slip_work;
+    events.spring_before += act.spring_before;
+    events.spring_after += act.spring_after;
+  }
 }
 
 }    // namespace LAMMPS_NS

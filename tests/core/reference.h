@@ -5,11 +5,22 @@
 
 #include "core/buoyancy.h"
 #include "core/constants.h"
+#include "core/vec3.h"
 
 #include <algorithm>
 #include <cmath>
 
 namespace icedem {
+
+// ---- rotations ----
+// q = (cos(a/2), sin(a/2) r/a), a = |r|: the unit quaternion of the rotation vector r
+inline Quat from_rotvec(const Vec3 &r)
+{
+  const double a = norm(r);
+  if (a == 0.0) return {};
+  const double s = std::sin(0.5 * a) / a;
+  return {std::cos(0.5 * a), s * r.x, s * r.y, s * r.z};
+}
 
 // ---- contact ----
 // e = exp(-zeta pi / sqrt(1 - zeta^2)): restitution of a linear spring-dashpot contact, zeta < 1

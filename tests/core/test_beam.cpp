@@ -12,14 +12,6 @@ namespace {
 
 constexpr double E = 9.0e9, NU = 0.3, R = 0.5, L = 1.2;
 
-Quat from_rotvec(const Vec3 &r)
-{
-  const double a = norm(r);
-  if (a == 0.0) return {};
-  const double s = std::sin(0.5 * a) / a;
-  return {std::cos(0.5 * a), s * r.x, s * r.y, s * r.z};
-}
-
 // A bond with its reference taken at x1 = 0, x2 = (L,0,0), both orientations identity.
 struct Bond3 {
   Section sec;
