@@ -169,6 +169,43 @@ TEST(Dissipation, FloeFailureReleasesElasticEnergy)
   EXPECT_GT(out.slip_surface_work, 0.0);
 }
 
+// Without softening ('soften no') the failed contact stays plastic at F_c: failure releases only
+// the overshoot of the failing step above F_c, and a further approach dd dissipates F_c dd.
+TEST(Dissipation, FloeFailureWithoutSofteningIsPlasticAtTheFailureForce)
+{
+  FloeCoeff c;
+  c.E = 1e8;
+  c.K_Ic = 1e4;
+  c.rho_w = 1025.0;
+  c.rho_i = 900.0;
+  c.g = 9.81;
+  c.soften = false;
+  FloePair p;
+  p.r = 19.9;
+  p.n = Vec3{1.0, 0.0, 0.0};
+  p.ra = p.rb = 10.0;
+  p.delta = 0.1;
+  p.ha = p.hb = 1.0;
+  p.meff = 1e5;
+  FloeHistory h;
+  const double dt = 1e-3, kn = floe_normal_stiffness(c.E, p.ha, p.hb);
+  const double fc = floe_failure_force(c.K_Ic, p.ha, p.hb);
+  const FloeForces out = floe_contact<false, false, false>(c, p, h, dt, true);
+  ASSERT_TRUE(out.failed);
+  EXPECT_NEAR(out.fn, fc, 1e-12 * fc);
+  const double fe_prev = kn * p.delta;    // at rest: the same overlap the step before
+  EXPECT_NEAR(out.slip_surface_work, 0.5 * (fe_prev + fc) * (fe_prev - fc) / kn, 1e-9 * fe_prev * p.delta);
+  // the next step closes the gap by dd at the speed dd/dt: the offset grows by dd at F_c
+  const double dd = 1e-3;
+  p.r -= dd;
+  p.delta += dd;
+  p.dv = Vec3{-dd / dt, 0.0, 0.0};
+  const FloeForces next = floe_contact<false, false, false>(c, p, h, dt, true);
+  ASSERT_TRUE(next.failed);
+  EXPECT_NEAR(next.fn, fc, 1e-9 * fc);
+  EXPECT_NEAR(next.slip_surface_work, fc * dd, 1e-9 * fc * dd);
+}
+
 // The beam's damping loads are the part of beam_loads_3d that the rates drive, and their action
 // dissipates: its power on the particles is minus the quadratic form of the modal dashpots.
 TEST(Dissipation, BeamDampingLoads)

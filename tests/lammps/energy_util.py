@@ -125,3 +125,34 @@ newton off
 read_restart {restart_file}
 comm_modify vel yes
 """ + floe_settings()
+
+
+def floe_pair(h=1.0, v=0.05, k_ic=1e6, pair_args="", e=1e9, gap=1e-3, r=50.0, dt=1e-3):
+    """Two free plan-view floes (ice/floe, r = 50 m, thickness h) 'gap' apart along x, each moving
+    at v towards the other; no friction, no damping, no water: the contact is the only mechanism."""
+    return f"""
+units si
+dimension 2
+atom_style sphere
+atom_modify map array
+boundary f f p
+newton off
+comm_modify vel yes
+processors * 1 1
+region box block -300 300 -300 300 -1 1
+create_box 1 box
+fix th all property/atom d_thickness ghost yes
+create_atoms 1 single {-(r + 0.5 * gap)} 0 0
+create_atoms 1 single {r + 0.5 * gap} 0 0
+set type 1 diameter {2 * r}
+set type 1 mass {RHO_ICE * math.pi * r * r * h}
+set type 1 d_thickness {h}
+velocity all set 0 0 0
+set atom 1 vx {v}
+set atom 2 vx {-v}
+pair_style ice/floe rho_w {RHO_W} rho_i {RHO_ICE} g {G} {pair_args}
+pair_coeff 1 1 {e} 0.3 0.0 {k_ic} 0.0
+neighbor 1 bin
+fix integrate all nve/sphere disc
+timestep {dt}
+""" + no_water()

@@ -192,6 +192,53 @@ timestep 1e-4
     assert abs(b.closure).max() <= 1e-7 * b.scale()
 
 
+def floe_pair_budget(make_lmp, tmp_path, pair_args, steps, name):
+    return run_budget(make_lmp, tmp_path, eu.floe_pair(pair_args=pair_args), steps, every=50, name=name)
+
+
+def floe_pair_ke0(h=1.0, v=0.05, r=50.0):
+    """The kinetic energy of eu.floe_pair's two floes, m v^2, m = rho_i pi r^2 h."""
+    return eu.RHO_ICE * math.pi * r * r * h * v * v
+
+
+def test_floe_failure_without_softening_is_plastic_work_at_fc(make_lmp, tmp_path):
+    """'soften no': two floes (h = 1 m, k_n = E h = 1e9 N/m) meet head-on at 0.05 m/s each, no
+    friction, no damping. The contact loads elastically to F_c = K_Ic h^1.5 = 1e6 N, fails, and
+    stays plastic at F_c until the floes stop; the unloading is elastic and gives back
+    U_c = F_c^2/(2 k_n) = 500 J. So term 4 ends at KE0 - U_c (failure releases nothing: the cap
+    stays F_c) and every other term stays 0. omega = sqrt(k_n/m_eff) = 16.8 1/s, omega dt = 0.017."""
+    fc, kn = 1e6, 1e9
+    uc = fc ** 2 / (2 * kn)
+    ke0 = floe_pair_ke0()
+    lmp, b = floe_pair_budget(make_lmp, tmp_path, "soften no", 1000, "floe_plastic")
+    d = b.dissipated
+    assert d["floe_slip"][-1] == pytest.approx(ke0 - uc, rel=1e-6)
+    assert ke0 + b.stored["c_ke"][-1] == pytest.approx(uc, rel=1e-3)
+    assert d["total"][-1] == pytest.approx(d["floe_slip"][-1], rel=1e-14)
+    # the integrator's own error: dt^2 |F|^2/(8 m) of both floes at either end of the record while
+    # they push at F_c (0.035 J measured), and (omega dt)^2/4 of the spring energy U_c
+    m, dt = ke0 / 0.05 ** 2, 1e-3
+    assert abs(b.closure).max() <= 2 * 2 * dt ** 2 * fc ** 2 / (8 * m) + (16.8 * dt) ** 2 / 4 * uc
+
+
+
+def test_floe_slip_surface_dissipates_what_the_weakened_contact_does_not_give_back(make_lmp, tmp_path):
+    """The same meeting with softening (the default): at failure the cap falls from F_c to the slip
+    surface's sigma_n A (sigma_n = rho_i g h (1 - rho_i/rho_w) = 1.08 kPa, A the overlap lens), so
+    the floes slide into each other until they stop (1.8 m, 26000 steps) and give back at most the
+    slip surface's small spring energy: term 4 lies between KE0 - U_c (what 'soften no' dissipates)
+    and KE0, with every other term 0, and the budget closes as above."""
+    fc, kn = 1e6, 1e9
+    uc = fc ** 2 / (2 * kn)
+    ke0 = floe_pair_ke0()
+    _, b = floe_pair_budget(make_lmp, tmp_path, "", 30000, "floe_slip")
+    d = b.dissipated
+    assert ke0 - uc < d["floe_slip"][-1] <= ke0 * (1 + 1e-9)
+    assert d["total"][-1] == pytest.approx(d["floe_slip"][-1], rel=1e-14)
+    m, dt = ke0 / 0.05 ** 2, 1e-3
+    assert abs(b.closure).max() <= 2 * 2 * dt ** 2 * fc ** 2 / (8 * m) + (16.8 * dt) ** 2 / 4 * uc
+
+
 def scene_budget(make_lmp, tmp_path, name="scene", steps=20000):
     return run_budget(make_lmp, tmp_path, eu.floe_and_pile(sigma_t=1e4), steps, every=500, name=name)
 
