@@ -1,10 +1,10 @@
 /* ----------------------------------------------------------------------
    IceDEM: bond_style ice/beam, see bond_ice_beam.h and docs/bond_ice_beam.md.
 
-   The physics is in core/beam.h. This file keeps the per-bond reference state
-   in a fix ICE/STORE (one row of NV doubles per bond slot of each atom), maps
-   neighbor->bondlist entries to those slots when the list is rebuilt, orders
-   each pair by atom tag, and applies forces, torques, energy and virial.
+   The physics is in core/beam.h. This file: settings, coefficients, init,
+   restart and data files. The per-bond slot state is in bond_ice_beam_slots.cpp,
+   the force loop in bond_ice_beam_kernel.cpp, the checks of a run (frame
+   integration, time step) in bond_ice_beam_checks.cpp.
 ------------------------------------------------------------------------- */
 
 #include "bond_ice_beam.h"
@@ -28,7 +28,6 @@
 #include "update.h"
 
 #include <cmath>
-#include <cstddef>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -36,25 +35,9 @@
 using namespace LAMMPS_NS;
 
 static const char *const STYLE = "Bond style ice/beam";
-using LAMMPS_NS::IceBeamKernel::damping_of;
-using LAMMPS_NS::IceBeamKernel::stiffness_of;
 
 namespace {
 constexpr const char *STORE_ID = "ICE_BEAM_STATE";
-constexpr double NO_BONDS_DT = 1.0e300;    // critical step reported when no bond is intact
-
-// fix styles of this host that integrate the particles' orientations (atom->quat) along with
-// their positions; any other time integrator leaves a bonded particle's frame fixed
-constexpr const char *ORIENTATION_INTEGRATORS[] = {"nve/bpm/sphere"};
-// fix styles that prescribe the motion (the user's to choose, as for a clamp): not integrators
-constexpr const char *PRESCRIBED_MOTION[] = {"move"};
-
-template <std::size_t N> bool style_in(const char *style, const char *const (&names)[N])
-{
-  for (const char *name : names)
-    if (utils::strmatch(style, fmt::format("^{}", name))) return true;
-  return false;
-}
 
 }    // namespace
 
@@ -323,129 +306,6 @@ void BondIceBeam::init_style()
   dt_checked = 0.0;
   refresh_constants = true;
   select_kernel();
-}
-
-/* ----------------------------------------------------------------------
-   a run must turn the frames of the bonded particles it moves: every particle
-   with an intact bond (and each bond partner held on this rank) that a time
-   integrator moves must be in the group of an orientation integrator.
-   Particles no integrator moves (clamps) or whose motion a fix prescribes
-   keep their frame as their motion has it.
-------------------------------------------------------------------------- */
-
-void BondIceBeam::check_orientation_integration()
-{
-  const auto &fixes = modify->get_fix_list();
-  const int nfix = static_cast<int>(fixes.size());
-  int moved = 0, turned = 0;
-  auto integrator = [](const Fix *f) { return f->time_integrate && !style_in(f->style, PRESCRIBED_MOTION); };
-  for (const Fix *f : fixes) {
-    if (!integrator(f)) continue;
-    moved |= f->groupbit;
-    if (style_in(f->style, ORIENTATION_INTEGRATORS)) turned |= f->groupbit;
-  }
-  const int *mask = atom->mask;
-  const int nlocal = atom->nlocal;
-  const tagint *tag = atom->tag;
-  std::vector<int> culprit(nfix > 0 ? nfix : 1, 0);    // fixes that move such a particle
-  bigint nbad = 0;
-  tagint first = 0;
-  auto check = [&](int i) {
-    if (!(mask[i] & moved) || (mask[i] & turned)) return;
-    nbad++;
-    if (first == 0 || tag[i] < first) first = tag[i];
-    for (int k = 0; k < nfix; k++)
-      if (integrator(fixes[k]) && (mask[i] & fixes[k]->groupbit)) culprit[k] = 1;
-  };
-  for (int i = 0; i < nlocal; i++)
-    for (int m = 0; m < atom->num_bond[i]; m++) {
-      if (atom->bond_type[i][m] <= 0) continue;
-      check(i);
-      const int j = atom->map(atom->bond_atom[i][m]);
-      if (j >= 0 && j < nlocal) check(j);
-    }
-  bigint nbad_all = 0;
-  MPI_Allreduce(&nbad, &nbad_all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
-  if (nbad_all == 0) return;
-  tagint first_all = 0;
-  const tagint mine = first > 0 ? first : MAXTAGINT;
-  MPI_Allreduce(&mine, &first_all, 1, MPI_LMP_TAGINT, MPI_MIN, world);
-  std::vector<int> culprit_all(culprit.size(), 0);
-  MPI_Allreduce(culprit.data(), culprit_all.data(), static_cast<int>(culprit.size()), MPI_INT, MPI_MAX, world);
-  std::string names;
-  for (int k = 0; k < nfix; k++)
-    if (culprit_all[k]) names += fmt::format("{}fix {} ({})", names.empty() ? "" : ", ", fixes[k]->id, fixes[k]->style);
-  std::string wanted;
-  for (const char *name : ORIENTATION_INTEGRATORS) wanted += fmt::format("{}fix {}", wanted.empty() ? "" : " or ", name);
-  error->all(FLERR,
-             "Bond style ice/beam: {} bonded particle(s) (e.g. atom {}) are moved by {}, which leaves their "
-             "orientation unchanged, so their bonds would resist no rotation; integrate them with {}",
-             nbad_all, first_all, names, wanted);
-}
-
-/* ----------------------------------------------------------------------
-   the time-step check, at the setup of every run (init_style clears
-   dt_checked) and whenever the step changes (fix dt/reset, a timestep
-   command between runs); otherwise it costs one comparison per step.
-   Collective: update->dt is the same on every rank.
-------------------------------------------------------------------------- */
-
-void BondIceBeam::check_time_step()
-{
-  const double dtc = critical_timestep();
-  if (update->dt > dtc)
-    error->all(FLERR,
-               "Bond style ice/beam: timestep {:.10g} exceeds the critical time step {:.10g} (ratio {:.4f}) "
-               "of the bonded lattice (2/omega_max over axial, shear, bending and torsion modes); reduce "
-               "the timestep or use 'bond_style ice/beam dtcheck no'",
-               update->dt, dtc, update->dt / dtc);
-  dt_checked = update->dt;
-}
-
-/* ----------------------------------------------------------------------
-   critical time step: 2/sqrt(max over atoms of the sum over its bonds of the
-   bond element's largest omega^2) (core/beam.h bond_omega2). Collective.
-------------------------------------------------------------------------- */
-
-double BondIceBeam::critical_timestep()
-{
-  if (!store) error->all(FLERR, "Bond style ice/beam: critical time step needs a run or 'run 0' first");
-  if (neighbor->ago == 0 || neighbor->lastcall != slot_lastcall || neighbor->nbondlist != nslot)
-    map_slots();
-  const int nlocal = atom->nlocal;
-  const int nall = nlocal + atom->nghost;
-  double **w2 = nullptr;    // per atom: sum of omega^2 bounds, sum of damping rate bounds
-  memory->create(w2, nall > 0 ? nall : 1, 2, "bond:w2");
-  for (int k = 0; k < nall; k++) w2[k][0] = w2[k][1] = 0.0;
-  int **bl = neighbor->bondlist;
-  const double *rmass = atom->rmass, *radius = atom->radius;
-  const tagint *tag = atom->tag;
-  for (int n = 0; n < neighbor->nbondlist; n++) {
-    if (bl[n][2] <= 0) continue;
-    const int i = bl[n][0], j = bl[n][1];
-    const double *s = &store->values[i][slot[n] * NV];
-    if (s[R0] == 0.0) continue;
-    const int a = tag[i] < tag[j] ? i : j, b = (a == i) ? j : i;
-    const double Ia = dt_inertia_factor * rmass[a] * radius[a] * radius[a];
-    const double Ib = dt_inertia_factor * rmass[b] * radius[b] * radius[b];
-    const double lam = icedem::bond_omega2(stiffness_of(s), s[R0], rmass[a], rmass[b], Ia, Ib, !dim3);
-    const double gam = icedem::bond_damping_rate(damping_of(s), s[R0], rmass[a], rmass[b], Ia, Ib, !dim3);
-    w2[i][0] += lam;
-    w2[i][1] += gam;
-    if (j < nlocal) {
-      w2[j][0] += lam;
-      w2[j][1] += gam;
-    }
-  }
-  double mine[2] = {0.0, 0.0};
-  for (int k = 0; k < nlocal; k++) {
-    if (w2[k][0] > mine[0]) mine[0] = w2[k][0];
-    if (w2[k][1] > mine[1]) mine[1] = w2[k][1];
-  }
-  memory->destroy(w2);
-  double all[2] = {0.0, 0.0};
-  MPI_Allreduce(mine, all, 2, MPI_DOUBLE, MPI_MAX, world);
-  return all[0] > 0.0 ? icedem::critical_step(all[0], all[1]) : NO_BONDS_DT;
 }
 
 /* ----------------------------------------------------------------------

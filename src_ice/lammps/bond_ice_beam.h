@@ -119,6 +119,8 @@ class BondIceBeam : public Bond, public IceBreakSource {
   template <int DIM3, int BREAK, int DAMP, int EVFLAG> void eval(int eflag);
   template <int DIM3, int BREAK, int DAMP, int EVFLAG> void eval_avx2(int eflag);
   template <int DIM3, int BREAK, int DAMP, int EVFLAG> void eval_body(int eflag);
+  double **frame_matrices();    // 3D: every atom's rotation matrix, once per step (rotm)
+  template <int DIM3, int BREAK> void book_break_energy(const double *s, int a, int b, double **orient, bool iso);
   void select_kernel();
   void (BondIceBeam::*kernel[2])(int) = {nullptr, nullptr};    // [evflag]: the loop chosen at init
 };

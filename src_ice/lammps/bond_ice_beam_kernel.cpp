@@ -108,6 +108,37 @@ void BondIceBeam::select_kernel()
     });
 }
 
+// the rotation matrix of every owned and ghost atom, once per step (each atom has several bonds)
+ICEDEM_HOT double **BondIceBeam::frame_matrices()
+{
+  double **quat = atom->quat;
+  const int nall = atom->nlocal + atom->nghost;
+  if (nall > maxrot) {
+    maxrot = atom->nmax > nall ? atom->nmax : nall;
+    memory->destroy(rotm);
+    memory->create(rotm, maxrot, 9, "bond:rotm");
+  }
+  for (int k = 0; k < nall; k++) {
+    const icedem::Rot3 r = icedem::rotation_matrix(icedem::quat_from_array(quat[k]));
+    for (int c = 0; c < 9; c++) rotm[k][c] = r.m[c];
+  }
+  return rotm;
+}
+
+// the elastic energy a breaking bond takes with it (compute ice/energy): its elastic loads alone,
+// and their power at the half-step velocities
+template <int DIM3, int BREAK>
+ICEDEM_HOT void BondIceBeam::book_break_energy(const double *s, int a, int b, double **orient, bool iso)
+{
+  double **x = atom->x, **v = vel, **omega = omg;
+  Eval el;
+  evaluate<DIM3, 0, BREAK>(s, x[a], x[b], orient[a], orient[b], v[a], v[b], omega[a], omega[b], iso, el, true);
+  double power = 0.0;
+  for (int k = 0; k < 3; k++)
+    power += el.f1[k] * (v[a][k] - v[b][k]) + el.tq1[k] * omega[a][k] + el.tq2[k] * omega[b][k];
+  ledger->add(FixIceEnergy::BOND_BREAK, icedem::broken_bond_energy(el.energy, power, update->dt));
+}
+
 template <int DIM3, int BREAK, int DAMP, int EVFLAG>
 ICEDEM_HOT void BondIceBeam::eval_body(int eflag)
 {
@@ -120,21 +151,7 @@ ICEDEM_HOT void BondIceBeam::eval_body(int eflag)
   double **f = atom->f, **torque = atom->torque;
   double **vals = store->values;
   const int *kind = section_kind;
-  double **orient = quat;
-  if (DIM3) {
-    // rotation matrix of every owned and ghost atom, once per step (each atom has several bonds)
-    const int nall = nlocal + atom->nghost;
-    if (nall > maxrot) {
-      maxrot = atom->nmax > nall ? atom->nmax : nall;
-      memory->destroy(rotm);
-      memory->create(rotm, maxrot, 9, "bond:rotm");
-    }
-    for (int k = 0; k < nall; k++) {
-      const icedem::Rot3 r = icedem::rotation_matrix(icedem::quat_from_array(quat[k]));
-      for (int c = 0; c < 9; c++) rotm[k][c] = r.m[c];
-    }
-    orient = rotm;
-  }
+  double **orient = DIM3 ? frame_matrices() : quat;
 
   for (int n = 0; n < nb; n++) {
     const int type = bl[n][2];
@@ -152,15 +169,7 @@ ICEDEM_HOT void BondIceBeam::eval_body(int eflag)
       const double ratio = icedem::failure_ratio(e.stress, inv_sigma_t[type], inv_tau_s[type]);
       if (icedem::beam_breaks(ratio)) {
         // the elastic energy the bond takes with it, counted by the lower-ID atom's owner
-        if (ledger && (j < nlocal || i_first)) {
-          Eval el;    // the elastic loads alone, and their power at the half-step velocities
-          evaluate<DIM3, 0, BREAK>(s, x[a], x[b], orient[a], orient[b], v[a], v[b], omega[a], omega[b], iso, el,
-                                   true);
-          double power = 0.0;
-          for (int k = 0; k < 3; k++)
-            power += el.f1[k] * (v[a][k] - v[b][k]) + el.tq1[k] * omega[a][k] + el.tq2[k] * omega[b][k];
-          ledger->add(FixIceEnergy::BOND_BREAK, icedem::broken_bond_energy(el.energy, power, update->dt));
-        }
+        if (ledger && (j < nlocal || i_first)) book_break_energy<DIM3, BREAK>(s, a, b, orient, iso);
         break_bond(n, ratio);
         continue;
       }
@@ -174,16 +183,12 @@ ICEDEM_HOT void BondIceBeam::eval_body(int eflag)
     f[i][0] += fi0;
     f[i][1] += fi1;
     f[i][2] += fi2;
-    torque[i][0] += tqi[0];
-    torque[i][1] += tqi[1];
-    torque[i][2] += tqi[2];
+    for (int k = 0; k < 3; k++) torque[i][k] += tqi[k];
     if (newton_bond || j < nlocal) {
       f[j][0] -= fi0;
       f[j][1] -= fi1;
       f[j][2] -= fi2;
-      torque[j][0] += tqj[0];
-      torque[j][1] += tqj[1];
-      torque[j][2] += tqj[2];
+      for (int k = 0; k < 3; k++) torque[j][k] += tqj[k];
     }
     if (DAMP && ledger) {    // the dashpots' forces on owned atoms (compute ice/energy)
       ledger->add_work(FixIceEnergy::WORK_BOND, i, sgn * e.fd1, i_first ? e.tqd1 : e.tqd2);

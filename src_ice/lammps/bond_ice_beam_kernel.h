@@ -18,14 +18,8 @@ using icedem::Vec3;
 
 inline icedem::BeamStiffness stiffness_of(const double *s)
 {
-  icedem::BeamStiffness k;
-  k.k_a = s[BondIceBeam::KA];
-  k.k_t = s[BondIceBeam::KT];
-  k.kd_h = s[BondIceBeam::KDH];
-  k.ko_h = s[BondIceBeam::KOH];
-  k.kd_w = s[BondIceBeam::KDW];
-  k.ko_w = s[BondIceBeam::KOW];
-  return k;
+  return {s[BondIceBeam::KA], s[BondIceBeam::KT], s[BondIceBeam::KDH], s[BondIceBeam::KOH],
+          s[BondIceBeam::KDW], s[BondIceBeam::KOW]};
 }
 
 inline icedem::StressFactors factors_of(const double *s)
@@ -36,12 +30,7 @@ inline icedem::StressFactors factors_of(const double *s)
 
 inline icedem::BeamDamping damping_of(const double *s)
 {
-  icedem::BeamDamping c;
-  c.c_a = s[BondIceBeam::CA];
-  c.c_s = s[BondIceBeam::CS];
-  c.c_r = s[BondIceBeam::CR];
-  c.c_t = s[BondIceBeam::CT];
-  return c;
+  return {s[BondIceBeam::CA], s[BondIceBeam::CS], s[BondIceBeam::CR], s[BondIceBeam::CT]};
 }
 
 // Result of evaluating one bond: generalised loads and, for the failure check, the stresses.

@@ -92,6 +92,7 @@ class FixIceGuard : public Fix {
   void check_finite(const char *when, int positions_only);
   void check_lost();
   void check_overlaps();
+  void stop_on_overlap(double worst_frac, const double mine[2], double detail[4]);
   void sample_energy();
   double kinetic_energy(double &ke_max, int &tag_max);
   bool stored_energy(double &u);

@@ -54,6 +54,19 @@ class PairIceBase : public Pair {
     double zeta = 0.0;      // damping ratio
   };
 
+  // what a law returns: the force on a (-f on b), the torques on a and b, the elastic energy, and
+  // the states the counters count (marked: plastic for ice/contact, failed for ice/floe)
+  // and its dissipative parts for compute ice/energy (core/block_contact.h, BlockForces): the
+  // dashpots' forces on a and torques on a and b, and, advancing, the energy of this step's
+  // plastic (or slip-surface) and Coulomb corrections and the tangential spring before and after
+  struct Action {
+    icedem::Vec3 f, tq_a, tq_b;
+    double energy = 0.0;
+    bool marked = false, sliding = false;
+    icedem::Vec3 f_damp_n, f_damp_t, tq_damp_a, tq_damp_b;
+    double plastic_work = 0.0, slip_work = 0.0, spring_before = 0.0, spring_after = 0.0;
+  };
+
  protected:
   PairIceBase(class LAMMPS *, const char *style, const char *history_id, int nhist, Limit limit);
   std::string style_name;
@@ -117,18 +130,6 @@ class PairIceBase : public Pair {
     icedem::Vec3 d;
     double *hi = nullptr, *hj = nullptr;
   };
-  // what a law returns: the force on a (-f on b), the torques on a and b, the elastic energy, and
-  // the states the counters count (marked: plastic for ice/contact, failed for ice/floe)
-  // and its dissipative parts for compute ice/energy (core/block_contact.h, BlockForces): the
-  // dashpots' forces on a and torques on a and b, and, advancing, the energy of this step's
-  // plastic (or slip-surface) and Coulomb corrections and the tangential spring before and after
-  struct Action {
-    icedem::Vec3 f, tq_a, tq_b;
-    double energy = 0.0;
-    bool marked = false, sliding = false;
-    icedem::Vec3 f_damp_n, f_damp_t, tq_damp_a, tq_damp_b;
-    double plastic_work = 0.0, slip_work = 0.0, spring_before = 0.0, spring_after = 0.0;
-  };
   struct Counts {
     double contacts = 0.0, marked = 0.0, sliding = 0.0;
   };
@@ -141,6 +142,11 @@ class PairIceBase : public Pair {
   // the loop over the neighbour list of both styles (pair_ice_loop.h); TORQUE: the law has
   // torques; DIM3: 3D (else the plan view: x, y and the spin about z)
   template <bool HISTORY, bool BONDS, bool TORQUE, bool DIM3, class Law> Counts contact_loop(Law law);
+  // its steps (pair_ice_loop.h): the pairs the bonded-pair rule leaves out, the pair in lower-ID
+  // order with its history rows, and the scatter of a law's action onto the owned atoms
+  template <bool BONDS> bool excluded(int i, int j, int jraw) const;
+  template <bool HISTORY, bool DIM3> Touch touch_of(int i, int j, double rsq, short *hint, int jj);
+  template <bool TORQUE, bool DIM3> void scatter(const Touch &t, const Action &act);
 
   // start of single(): clears svector and fforce; true when i and j touch and no intact bond
   // joins them (the rule compute() applies)

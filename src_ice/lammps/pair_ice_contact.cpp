@@ -143,6 +143,16 @@ void PairIceContact::compute(int eflag, int vflag)
   (this->*evalfn)();
 }
 
+namespace {
+// the core law's result as the contact loop takes it (marked: on the plastic cap)
+PairIceContact::Action action_of(const icedem::BlockForces &out, bool marked, bool sliding)
+{
+  return PairIceContact::Action{out.f, out.torque_a, out.torque_b, out.energy, marked, sliding,
+                                out.f_damp_n, out.f_damp_t, out.tq_damp_a, out.tq_damp_b,
+                                out.plastic_work, out.slip_work, out.spring_before, out.spring_after};
+}
+}    // namespace
+
 template <int FRICTION, int PLASTIC, int ROLLING, int CORE, int BONDS> void PairIceContact::eval()
 {
   constexpr bool HISTORY = FRICTION || PLASTIC;
@@ -189,22 +199,7 @@ template <int FRICTION, int PLASTIC, int ROLLING, int CORE, int BONDS> void Pair
         hs[H_PLASTIC] = out.on_cap ? 1.0 : 0.0;
         hs[H_SLIDING] = out.sliding ? 1.0 : 0.0;
       }
-    Action act;
-    act.f = out.f;
-    act.tq_a = out.torque_a;
-    act.tq_b = out.torque_b;
-    act.energy = out.energy;
-    act.marked = PLASTIC && out.on_cap;
-    act.sliding = FRICTION && out.sliding;
-    act.f_damp_n = out.f_damp_n;
-    act.f_damp_t = out.f_damp_t;
-    act.tq_damp_a = out.tq_damp_a;
-    act.tq_damp_b = out.tq_damp_b;
-    act.plastic_work = out.plastic_work;
-    act.slip_work = out.slip_work;
-    act.spring_before = out.spring_before;
-    act.spring_after = out.spring_after;
-    return act;
+    return action_of(out, PLASTIC && out.on_cap, FRICTION && out.sliding);
   });
   pvector[0] = n.contacts;
   pvector[1] = n.marked;

@@ -237,6 +237,45 @@ void PairIceFloe::compute(int eflag, int vflag)
   (this->*floe_evalfn)();
 }
 
+namespace {
+// the core law's result as the contact loop takes it (marked: failed; spins about z)
+PairIceFloe::Action action_of(const icedem::FloeForces &out)
+{
+  return PairIceFloe::Action{out.f, Vec3{0.0, 0.0, out.tz_a}, Vec3{0.0, 0.0, out.tz_b}, out.energy,
+                             out.failed, out.sliding, out.f_damp_n, out.f_damp_t,
+                             Vec3{0.0, 0.0, out.tz_damp_a}, Vec3{0.0, 0.0, out.tz_damp_b},
+                             out.slip_surface_work, out.slip_work, out.spring_before, out.spring_after};
+}
+
+// a contact's history from its row (the F_ layout of pair_ice_floe.h), and back into the row
+icedem::FloeHistory history_of(const double *hs)
+{
+  using P = PairIceFloe;
+  return icedem::FloeHistory{Vec3{hs[P::F_XI0], hs[P::F_XI1], 0.0}, hs[P::F_DELTA_P], hs[P::F_FAILED] != 0.0,
+                             hs[P::F_AREA], hs[P::F_TFAIL]};
+}
+
+template <bool FRICTION> void store_history(double *hs, const icedem::FloeHistory &h, bool sliding)
+{
+  using P = PairIceFloe;
+  if (FRICTION) {
+    hs[P::F_XI0] = h.xi.x;
+    hs[P::F_XI1] = h.xi.y;
+  }
+  hs[P::F_DELTA_P] = h.delta_p;
+  hs[P::F_FAILED] = h.failed;
+  hs[P::F_SLIDING] = sliding ? 1.0 : 0.0;
+  hs[P::F_AREA] = h.area;
+  hs[P::F_TFAIL] = h.tfail;
+}
+}    // namespace
+
+icedem::FloeCoeff PairIceFloe::law_of(const Coeff &c) const
+{
+  return icedem::FloeCoeff{c.E, c.ktr, c.mu, c.K_Ic, c.zeta, rho_w, rho_i, gravity, heal_tau,
+                           width, fail_exp, soften != 0};
+}
+
 template <int FRICTION, int RIDGE, int HEAL, int BONDS> void PairIceFloe::eval_floe()
 {
   double **v = vel, **omega = omg;
@@ -246,7 +285,6 @@ template <int FRICTION, int RIDGE, int HEAL, int BONDS> void PairIceFloe::eval_f
   const int nlocal = atom->nlocal;
   const bool update_history = !update->setupflag;
   const double dt = update->dt;
-  const double tau = heal_tau;
   double *dA = ridge_area;
   if (RIDGE)
     for (int i = 0; i < nlocal; i++) dA[i] = 0.0;
@@ -268,46 +306,18 @@ template <int FRICTION, int RIDGE, int HEAL, int BONDS> void PairIceFloe::eval_f
       p.wb = omega[b][2];
     }
     p.meff = icedem::effective_mass(rmass[a], rmass[b]);
-    const icedem::FloeCoeff law{c.E, c.ktr, c.mu, c.K_Ic, c.zeta, rho_w, rho_i, gravity, tau,
-                                width, fail_exp, soften != 0};
+    const icedem::FloeCoeff law = law_of(c);
 
-    double *hi = t.hi;
-    icedem::FloeHistory h{Vec3{hi[F_XI0], hi[F_XI1], 0.0}, hi[F_DELTA_P], hi[F_FAILED] != 0.0,
-                          hi[F_AREA], hi[F_TFAIL]};
+    icedem::FloeHistory h = history_of(t.hi);
     const icedem::FloeForces out = icedem::floe_contact<FRICTION, RIDGE, HEAL>(law, p, h, dt, update_history);
     if (RIDGE && out.ridge_a + out.ridge_b > 0.0) {    // each floe its share: the thinner one ridges
       dA[t.i] += t.i == a ? out.ridge_a : out.ridge_b;
       if (t.j < nlocal) dA[t.j] += t.j == a ? out.ridge_a : out.ridge_b;
     }
     if (update_history)
-      for (double *hs : {t.hi, t.hj}) {
-        if (!hs) continue;
-        if (FRICTION) {
-          hs[F_XI0] = h.xi.x;
-          hs[F_XI1] = h.xi.y;
-        }
-        hs[F_DELTA_P] = h.delta_p;
-        hs[F_FAILED] = h.failed;
-        hs[F_SLIDING] = out.sliding ? 1.0 : 0.0;
-        hs[F_AREA] = h.area;
-        hs[F_TFAIL] = h.tfail;
-      }
-    Action act;
-    act.f = out.f;
-    act.tq_a = Vec3{0.0, 0.0, out.tz_a};
-    act.tq_b = Vec3{0.0, 0.0, out.tz_b};
-    act.energy = out.energy;
-    act.marked = out.failed;
-    act.sliding = out.sliding;
-    act.f_damp_n = out.f_damp_n;
-    act.f_damp_t = out.f_damp_t;
-    act.tq_damp_a = Vec3{0.0, 0.0, out.tz_damp_a};
-    act.tq_damp_b = Vec3{0.0, 0.0, out.tz_damp_b};
-    act.plastic_work = out.slip_surface_work;
-    act.slip_work = out.slip_work;
-    act.spring_before = out.spring_before;
-    act.spring_after = out.spring_after;
-    return act;
+      for (double *hs : {t.hi, t.hj})
+        if (hs) store_history<FRICTION>(hs, h, out.sliding);
+    return action_of(out);
   });
 
   // volume-conserving ridging: the plan area each owned floe lost this step is applied at the
@@ -360,10 +370,8 @@ double PairIceFloe::single(int i, int j, int itype, int jtype, double rsq, doubl
   p.meff = icedem::effective_mass(atom->rmass[a], atom->rmass[b]);
   const double *h = history->find(i, tag[j]);
   icedem::FloeHistory hist;
-  if (h) hist = icedem::FloeHistory{Vec3{h[F_XI0], h[F_XI1], 0.0}, h[F_DELTA_P], h[F_FAILED] != 0.0,
-                                    h[F_AREA], h[F_TFAIL]};
-  const icedem::FloeCoeff law{c.E, c.ktr, c.mu, c.K_Ic, c.zeta, rho_w, rho_i, gravity, heal_tau,
-                              width, fail_exp, soften != 0};
+  if (h) hist = history_of(h);
+  const icedem::FloeCoeff law = law_of(c);
   const icedem::FloeForces out = floe_law(law_features, law, p, hist);
   fforce = out.fn / p.r;
   svector[0] = out.fn;

@@ -19,6 +19,10 @@
 
 #include "pair_ice_base.h"
 
+namespace icedem {
+struct FloeCoeff;
+}
+
 namespace LAMMPS_NS {
 
 class PairIceFloe : public PairIceBase {
@@ -59,6 +63,7 @@ class PairIceFloe : public PairIceBase {
   typedef void (PairIceFloe::*FloeEvalFn)();
   FloeEvalFn floe_evalfn = nullptr;
   template <int FRICTION, int RIDGE, int HEAL, int BONDS> void eval_floe();
+  icedem::FloeCoeff law_of(const Coeff &c) const;    // the core law's coefficients of a type pair
 
   double stiffness_bound(int, int) override;
   void fill_overlap_bound() override;

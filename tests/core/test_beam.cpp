@@ -1,6 +1,8 @@
 // Unit tests of the beam bond laws (core/beam.h) against closed forms of beam theory.
 #include "reference.h"
 #include "core/beam.h"
+#include "core/beam_stability.h"
+#include "core/timestep.h"
 
 #include <gtest/gtest.h>
 

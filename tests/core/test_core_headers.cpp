@@ -1,6 +1,8 @@
 // Every core header compiles together in one translation unit (no clashing names), and the
 // shared constant is pi.
 #include "core/beam.h"
+#include "core/beam_section.h"
+#include "core/beam_stability.h"
 #include "core/block_contact.h"
 #include "core/buoyancy.h"
 #include "core/constants.h"
