@@ -247,7 +247,7 @@ def test_scene_budget_closes_by_mechanism(make_lmp, tmp_path):
     """The floe hits the pile: every mechanism but the floe slip surface acts, bonds break, and
     the budget closes within (omega dt)^2/4 of its scale, omega = sqrt(2 k_a/m) = 577 1/s of the
     stiffest bond mode (omega dt = 0.058): the amplitude of Verlet's energy error of an
-    oscillator relative to its energy."""
+    oscillator relative to its energy; and within half the smallest mechanism's total."""
     lmp, b = scene_budget(make_lmp, tmp_path)
     assert lmp.extract_fix("breaks", 0, 0) > 0
     d = b.dissipated
@@ -258,6 +258,13 @@ def test_scene_budget_closes_by_mechanism(make_lmp, tmp_path):
     assert np.allclose(parts, d["total"], rtol=1e-12, atol=0.0)
     omega = math.sqrt(2 * 1e8 * math.pi * eu.R ** 2 / (2 * eu.R) / eu.MASS)
     assert b.relative_error() <= (omega * 1e-4) ** 2 / 4
+    # that bound is loose (9.6e-7 measured against 8.3e-4) and alone would pass with the smallest
+    # terms missing (bond breaks 0.17 J, 6.5e-6 of the scale): the closure (0.025 J measured, the
+    # dt^2 |F|^2/(8m) of the contact forces at the record's ends) is also below half the smallest
+    # mechanism's total, so the budget would not close without any one of them
+    smallest = min(d[t][-1] for t in ("normal_damping", "tangential", "plastic", "bond_damping",
+                                      "bond_break", "drag"))
+    assert abs(b.closure).max() < 0.5 * smallest
 
 
 def test_scene_terms_same_on_1_and_2_ranks(run_mpi):
