@@ -142,11 +142,6 @@ class PairIceBase : public Pair {
   // the loop over the neighbour list of both styles (pair_ice_loop.h); TORQUE: the law has
   // torques; DIM3: 3D (else the plan view: x, y and the spin about z)
   template <bool HISTORY, bool BONDS, bool TORQUE, bool DIM3, class Law> Counts contact_loop(Law law);
-  // its steps (pair_ice_loop.h): the pairs the bonded-pair rule leaves out, the pair in lower-ID
-  // order with its history rows, and the scatter of a law's action onto the owned atoms
-  template <bool BONDS> bool excluded(int i, int j, int jraw) const;
-  template <bool HISTORY, bool DIM3> Touch touch_of(int i, int j, double rsq, short *hint, int jj);
-  template <bool TORQUE, bool DIM3> void scatter(const Touch &t, const Action &act);
 
   // start of single(): clears svector and fforce; true when i and j touch and no intact bond
   // joins them (the rule compute() applies)

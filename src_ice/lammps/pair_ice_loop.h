@@ -29,10 +29,15 @@ namespace LAMMPS_NS {
 template <bool HISTORY, bool BONDS, bool TORQUE, bool DIM3, class Law>
 PairIceBase::Counts PairIceBase::contact_loop(Law law)
 {
-  double **x = atom->x;
+  double **x = atom->x, **f = atom->f, **torque = atom->torque;
   const double *radius = atom->radius;
   const tagint *tag = atom->tag;
   const int nlocal = atom->nlocal;
+  const int *num_bond = atom->num_bond;
+  int *const *bond_type = atom->bond_type;
+  tagint *const *bond_atom = atom->bond_atom;
+  const double *special_lj = force->special_lj;
+  const int skip = skip_bonded;
   Counts counts;
   Events events;
 
@@ -65,87 +70,62 @@ PairIceBase::Counts PairIceBase::contact_loop(Law law)
         }
         continue;
       }
-      if (excluded<BONDS>(i, j, jlist[jj])) continue;
+      if (BONDS) {
+        const int sb = (jlist[jj] >> SBBITS) & 3;
+        if (sb && special_lj[sb] == 0.0) continue;
+        if (skip && bonded(i, j, num_bond, bond_type, bond_atom, tag)) continue;
+      }
+      if (tag[i] == tag[j]) continue;
       if (HISTORY && j < nlocal) history->prefetch(j, hint[2 * jj + 1]);
 
-      const Touch t = touch_of<HISTORY, DIM3>(i, j, rsq, hint, jj);
+      // compute from the lower-tag atom's side, so every owner does the same arithmetic
+      Touch t;
+      t.i = i;
+      t.j = j;
+      t.swap = tag[i] > tag[j];
+      t.a = t.swap ? j : i;
+      t.b = t.swap ? i : j;
+      t.rsq = rsq;
+      t.d = icedem::Vec3{x[t.a][0] - x[t.b][0], x[t.a][1] - x[t.b][1], DIM3 ? x[t.a][2] - x[t.b][2] : 0.0};
+      if (HISTORY) {
+        t.hi = history->touch(i, tag[j], hint[2 * jj]);
+        if (j < nlocal) t.hj = history->touch(j, tag[i], hint[2 * jj + 1]);
+      }
       const Action act = law(t);
-      scatter<TORQUE, DIM3>(t, act);
-      if (ledger) tally_dissipation<TORQUE>(t, act, j < nlocal, events);
+
+      // force act.f and torque act.tq_a act on a; -act.f and act.tq_b on b
+      const icedem::Vec3 &fvec = act.f;
+      const double sgn = t.swap ? -1.0 : 1.0;
+      f[i][0] += sgn * fvec.x;
+      f[i][1] += sgn * fvec.y;
+      if (DIM3) f[i][2] += sgn * fvec.z;
+      const icedem::Vec3 &ti = t.swap ? act.tq_b : act.tq_a;
+      const icedem::Vec3 &tj = t.swap ? act.tq_a : act.tq_b;
+      if (TORQUE) {
+        if (DIM3) icedem::add_to_array(torque[i], ti);
+        else torque[i][2] += ti.z;
+      }
       const double w = j < nlocal ? 1.0 : 0.5;
+      if (j < nlocal) {
+        f[j][0] -= sgn * fvec.x;
+        f[j][1] -= sgn * fvec.y;
+        if (DIM3) f[j][2] -= sgn * fvec.z;
+        if (TORQUE) {
+          if (DIM3) icedem::add_to_array(torque[j], tj);
+          else torque[j][2] += tj.z;
+        }
+      }
+      if (ledger) tally_dissipation<TORQUE>(t, act, j < nlocal, events);
       counts.contacts += w;
       if (act.marked) counts.marked += w;
       if (act.sliding) counts.sliding += w;
 
-      const icedem::Vec3 &fvec = act.f;
       if (evflag) ev_tally_xyz(i, j, nlocal, 0, act.energy, 0.0, fvec.x, fvec.y, fvec.z, t.d.x, t.d.y, t.d.z);
     }
   }
   if (HISTORY) history->end_step();
   if (ledger && !update->setupflag) book_events(events);
   return counts;
-}
-
-// a listed pair in contact that the law does not see: a special pair switched off, a pair an
-// intact bond joins (skip_bonded), or an atom with its own image
-template <bool BONDS> inline bool PairIceBase::excluded(int i, int j, int jraw) const
-{
-  const tagint *tag = atom->tag;
-  if (BONDS) {
-    const int sb = (jraw >> SBBITS) & 3;
-    if (sb && force->special_lj[sb] == 0.0) return true;
-    if (skip_bonded && bonded(i, j, atom->num_bond, atom->bond_type, atom->bond_atom, tag)) return true;
-  }
-  return tag[i] == tag[j];
-}
-
-// the pair from the lower-tag atom's side, so every owner does the same arithmetic, with the
-// history rows of both owners
-template <bool HISTORY, bool DIM3>
-inline PairIceBase::Touch PairIceBase::touch_of(int i, int j, double rsq, short *hint, int jj)
-{
-  double **x = atom->x;
-  const tagint *tag = atom->tag;
-  Touch t;
-  t.i = i;
-  t.j = j;
-  t.swap = tag[i] > tag[j];
-  t.a = t.swap ? j : i;
-  t.b = t.swap ? i : j;
-  t.rsq = rsq;
-  t.d = icedem::Vec3{x[t.a][0] - x[t.b][0], x[t.a][1] - x[t.b][1], DIM3 ? x[t.a][2] - x[t.b][2] : 0.0};
-  if (HISTORY) {
-    t.hi = history->touch(i, tag[j], hint[2 * jj]);
-    if (j < atom->nlocal) t.hj = history->touch(j, tag[i], hint[2 * jj + 1]);
-  }
-  return t;
-}
-
-// force act.f and torque act.tq_a act on a; -act.f and act.tq_b on b (j: only where owned)
-template <bool TORQUE, bool DIM3> inline void PairIceBase::scatter(const Touch &t, const Action &act)
-{
-  double **f = atom->f, **torque = atom->torque;
-  const int i = t.i, j = t.j;
-  const icedem::Vec3 &fvec = act.f;
-  const double sgn = t.swap ? -1.0 : 1.0;
-  f[i][0] += sgn * fvec.x;
-  f[i][1] += sgn * fvec.y;
-  if (DIM3) f[i][2] += sgn * fvec.z;
-  const icedem::Vec3 &ti = t.swap ? act.tq_b : act.tq_a;
-  const icedem::Vec3 &tj = t.swap ? act.tq_a : act.tq_b;
-  if (TORQUE) {
-    if (DIM3) icedem::add_to_array(torque[i], ti);
-    else torque[i][2] += ti.z;
-  }
-  if (j < atom->nlocal) {
-    f[j][0] -= sgn * fvec.x;
-    f[j][1] -= sgn * fvec.y;
-    if (DIM3) f[j][2] -= sgn * fvec.z;
-    if (TORQUE) {
-      if (DIM3) icedem::add_to_array(torque[j], tj);
-      else torque[j][2] += tj.z;
-    }
-  }
 }
 
 // compute ice/energy: the dashpots' forces and torques on the owned atoms of the pair, and its
