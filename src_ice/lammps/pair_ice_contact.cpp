@@ -6,6 +6,7 @@
 #include "pair_ice_contact.h"
 
 #include "contact_history.h"
+#include "fix_ice_energy.h"
 #include "ice_cite.h"
 #include "ice_dispatch.h"
 #include "ice_param.h"
@@ -34,6 +35,8 @@ PairIceContact::PairIceContact(LAMMPS *lmp) :
     PairIceBase(lmp, "ice/contact", "ICE_CONTACT_HISTORY", H_NHIST, PLASTIC_PRESSURE)
 {
   IceCite::add(lmp, IceCite::BLOCK_CONTACT);
+  plastic_term = FixIceEnergy::PLASTIC;
+  spring_carrier = FixIceEnergy::CONTACT_SPRINGS;
 }
 
 PairIceContact::~PairIceContact()
@@ -140,6 +143,16 @@ void PairIceContact::compute(int eflag, int vflag)
   (this->*evalfn)();
 }
 
+namespace {
+// the core law's result as the contact loop takes it (marked: on the plastic cap)
+PairIceContact::Action action_of(const icedem::BlockForces &out, bool marked, bool sliding)
+{
+  return PairIceContact::Action{out.f, out.torque_a, out.torque_b, out.energy, marked, sliding,
+                                out.f_damp_n, out.f_damp_t, out.tq_damp_a, out.tq_damp_b,
+                                out.plastic_work, out.slip_work, out.spring_before, out.spring_after};
+}
+}    // namespace
+
 template <int FRICTION, int PLASTIC, int ROLLING, int CORE, int BONDS> void PairIceContact::eval()
 {
   constexpr bool HISTORY = FRICTION || PLASTIC;
@@ -186,8 +199,7 @@ template <int FRICTION, int PLASTIC, int ROLLING, int CORE, int BONDS> void Pair
         hs[H_PLASTIC] = out.on_cap ? 1.0 : 0.0;
         hs[H_SLIDING] = out.sliding ? 1.0 : 0.0;
       }
-    return Action{out.f, out.torque_a, out.torque_b, out.energy, PLASTIC && out.on_cap,
-                  FRICTION && out.sliding};
+    return action_of(out, PLASTIC && out.on_cap, FRICTION && out.sliding);
   });
   pvector[0] = n.contacts;
   pvector[1] = n.marked;
