@@ -155,3 +155,10 @@ if(ICEDEM_BUILD_TESTS)
     message(WARNING "IceDEM: GoogleTest not found (apt-get install libgtest-dev); core tests are skipped.")
   endif()
 endif()
+
+# --- IceDEM for LIGGGHTS (docs/liggghts.md): the launcher ice-liggghts, built beside the plugin only
+# where Debian's LIGGGHTS is installed ('make liggghts' builds it alone, without LAMMPS).
+option(ICEDEM_BUILD_LIGGGHTS "Build ice-liggghts when LIGGGHTS is found" ON)
+if(ICEDEM_BUILD_LIGGGHTS)
+  add_subdirectory(src_ice/liggghts)
+endif()

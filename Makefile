@@ -108,3 +108,32 @@ test-cluster: build cluster-lammps
 	  ICEDEM_BUILD=$(CLUSTER_PREFIX)-plugin ICEDEM_WHEEL_BUILD=$(BUILD) \
 	  ICEDEM_CLUSTER_PYTHON=$(CLUSTER_PYTHON_VENV)/bin/python \
 	  $(ICE_PY) -m pytest -q -rs -n $(JOBS) -p cluster_plugin tests/cluster $(wildcard tests/lammps tests/decks) $(CLUSTER_PYTEST_ARGS)
+
+# --- The LIGGGHTS path (docs/liggghts.md): IceDEM's styles inside Debian's LIGGGHTS 3.8, through
+# the launcher ice-liggghts (LIGGGHTS has no plugin command).
+#   make liggghts        install the Debian packages below if any is missing, then build
+#                        $(LIGGGHTS_BUILD)/ice-liggghts (needs neither the venv nor LAMMPS)
+#   make test-liggghts   tests/liggghts: the launcher on 1 and 2 ranks of Debian's Open MPI, and
+#                        the same scenes through LAMMPS for comparison (so the plugin is built too)
+.PHONY: liggghts liggghts-deps test-liggghts
+LIGGGHTS_BUILD ?= $(CURDIR)/build-liggghts
+LIGGGHTS_PACKAGES = liggghts libliggghts-dev libopenmpi-dev openmpi-bin cmake g++
+
+liggghts-deps:
+	@missing=""; \
+	for p in $(LIGGGHTS_PACKAGES); do dpkg -s $$p 2>/dev/null | grep -q '^Status: install ok installed' || missing="$$missing $$p"; done; \
+	if [ -n "$$missing" ]; then \
+	  sudo=""; [ "$$(id -u)" = 0 ] || sudo=sudo; \
+	  echo "IceDEM: installing Debian packages:$$missing"; \
+	  { $$sudo apt-get update -qq && DEBIAN_FRONTEND=noninteractive $$sudo apt-get install -y -qq --no-install-recommends $$missing; } \
+	    || { echo "IceDEM: could not install$$missing (Debian 12 or newer with apt-get; docs/install.md)" >&2; exit 1; }; \
+	fi
+
+$(LIGGGHTS_BUILD)/CMakeCache.txt: src_ice/liggghts/CMakeLists.txt | liggghts-deps
+	cmake -S src_ice/liggghts -B $(LIGGGHTS_BUILD) -DCMAKE_BUILD_TYPE=Release
+
+liggghts: liggghts-deps $(LIGGGHTS_BUILD)/CMakeCache.txt
+	cmake --build $(LIGGGHTS_BUILD) -j$(JOBS)
+
+test-liggghts: liggghts build
+	ICEDEM_LIGGGHTS=$(LIGGGHTS_BUILD)/ice-liggghts $(ICE_PY) -m pytest -q -n $(JOBS) tests/liggghts $(PYTEST_ARGS)

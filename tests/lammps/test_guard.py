@@ -238,7 +238,8 @@ def test_bad_keywords_are_refused(lmp, args, text):
 
 
 def test_every_deck_runs_with_the_guard():
-    decks = sorted((ROOT / "input_decks").glob("*/in.*"))
+    # LAMMPS decks: in.<name>.liggghts is LIGGGHTS's input language, which has no ice/guard (docs/liggghts.md)
+    decks = sorted(d for d in (ROOT / "input_decks").glob("*/in.*") if d.suffix != ".liggghts")
     assert len(decks) >= 4
     for deck in decks:
         lines = [line.split("#")[0] for line in deck.read_text().splitlines()]

@@ -1,0 +1,306 @@
+/* ----------------------------------------------------------------------
+   IceDEM for LIGGGHTS: fix ice/drag, see fix_ice_drag.h
+------------------------------------------------------------------------- */
+
+#include "fix_ice_drag.h"
+
+#include "fix_ice_buoyancy.h"
+#include "fix_ice_velocities.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "force.h"
+#include "modify.h"
+#include "update.h"
+
+#include "core/buoyancy.h"
+#include "core/drag.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <mpi.h>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+using namespace icedem_liggghts;
+
+static const char *const STYLE = "Fix ice/drag";
+
+FixIceDrag::FixIceDrag(LAMMPS *lmp, int narg, char **arg) :
+    FixIceWater(lmp, narg, arg, STYLE, 6, "fix ID group ice/drag rho_w Cd level [keyword values ...]", 5)
+{
+  cd.parse(lmp, STYLE, "drag coefficient Cd (arg 5)", arg[4], IceParam::NONNEGATIVE);
+  for (auto &c : current) c.set_constant(0.0);
+  for (auto &w : wind) w.set_constant(0.0);
+
+  const char *const comp[3] = {"x", "y", "z"};
+  int iarg = 6;
+  while (iarg < narg) {
+    const std::string key = arg[iarg];
+    const int next = parse_water_keyword(narg, arg, iarg);
+    if (next != iarg) {
+      iarg = next;
+    } else if (key == "current") {
+      need_values(narg, arg, iarg, 3, "ux uy uz");
+      for (int k = 0; k < 3; k++) current[k].parse(lmp, STYLE, format("current u{}", comp[k]), arg[iarg + 1 + k]);
+      iarg += 4;
+    } else if (key == "air") {
+      need_values(narg, arg, iarg, 5, "rho_a Cd_a wx wy wz");
+      air = true;
+      rho_air.parse(lmp, STYLE, "air density rho_a", arg[iarg + 1], IceParam::NONNEGATIVE);
+      cd_air.parse(lmp, STYLE, "air drag coefficient Cd_a", arg[iarg + 2], IceParam::NONNEGATIVE);
+      for (int k = 0; k < 3; k++) wind[k].parse(lmp, STYLE, format("wind w{}", comp[k]), arg[iarg + 3 + k]);
+      iarg += 6;
+    } else if (key == "skin") {
+      need_values(narg, arg, iarg, 1, "Ch");
+      skin = true;
+      skin_ch.parse(lmp, STYLE, "skin drag coefficient Ch", arg[iarg + 1], IceParam::NONNEGATIVE);
+      iarg += 2;
+    } else if (key == "rotational") {
+      need_values(narg, arg, iarg, 1, "Cr");
+      rotational = true;
+      rot_cr.parse(lmp, STYLE, "rotational drag coefficient Cr", arg[iarg + 1], IceParam::NONNEGATIVE);
+      iarg += 2;
+    } else {
+      fail(lmp, FLERR, "{}: unknown keyword '{}'", STYLE, key);
+    }
+  }
+  if (dimension == 2) {
+    if (!current[2].is_variable() && current[2].constant() != 0.0)
+      fail(lmp, FLERR, "{}: current uz must be 0 in a 2d simulation, got {}", STYLE, current[2].constant());
+    if (!wind[2].is_variable() && wind[2].constant() != 0.0)
+      fail(lmp, FLERR, "{}: wind wz must be 0 in a 2d simulation, got {}", STYLE, wind[2].constant());
+  }
+  if (rotational && (!atom->omega_flag || !atom->torque_flag))
+    fail(lmp, FLERR, "{}: keyword rotational requires per-atom omega and torque (atom_style sphere)", STYLE);
+
+  vector_flag = 1;
+  size_vector = 3;
+  extvector = 1;
+  global_freq = 1;
+  dynamic_group_allow = 1;
+}
+
+// the record of the velocities of the last force evaluation lets a continued or restarted run compute
+// the drag of its first step from the same velocities as the uninterrupted run (see setup())
+void FixIceDrag::post_create()
+{
+  velocities = FixIceVelocities::use(lmp, STYLE);
+}
+
+int FixIceDrag::setmask()
+{
+  return POST_FORCE;
+}
+
+void FixIceDrag::init()
+{
+  refuse_respa();
+  rho_w.init(lmp);
+  cd.init(lmp);
+  level.init(lmp);
+  for (auto &c : current) c.init(lmp);
+  if (air) {
+    rho_air.init(lmp);
+    cd_air.init(lmp);
+    for (auto &w : wind) w.init(lmp);
+  }
+  if (skin) skin_ch.init(lmp);
+  if (rotational) rot_cr.init(lmp);
+  shape.init(lmp);
+
+  velocities = dynamic_cast<FixIceVelocities *>(modify->find_fix_id(FixIceVelocities::ID));
+  if (!velocities)
+    fail(lmp, FLERR, "{} {}: its record of velocities (fix {}) was deleted; define the fix again", STYLE, id,
+         FixIceVelocities::ID);
+  warn_forces_after();
+}
+
+// the implicit update folds in the forces already on each atom, so every force must come first
+void FixIceDrag::warn_forces_after()
+{
+  int me = -1;
+  for (int i = 0; i < modify->nfix; i++)
+    if (modify->fix[i] == this) me = i;
+  for (int i = me + 1; i < modify->nfix; i++) {
+    Fix *other = modify->fix[i];
+    if ((modify->fmask[i] & POST_FORCE) && std::strncmp(other->style, "enforce2d", 9) != 0 && comm->me == 0)
+      warn(lmp, FLERR, "{} {}: fix {} ({}) adds forces after it; define {} after every other force fix "
+           "(gravity, ice/buoyancy, ...) so its implicit update sees all forces", STYLE, id, other->id,
+           other->style, id);
+  }
+}
+
+// buoyancy and drag on the same atoms describe one body: their shapes must agree
+void FixIceDrag::check_shape_matches_buoyancy()
+{
+  const int *mask = atom->mask;
+  for (Fix *fix : fixes_of_style(modify, "ice/buoyancy")) {
+    auto *buoy = dynamic_cast<FixIceBuoyancy *>(fix);
+    if (!buoy || buoy->particle_shape().same_as(lmp, shape)) continue;
+    int mine = 0, any = 0;
+    for (int i = 0; i < atom->nlocal && !mine; i++)
+      if ((mask[i] & groupbit) && (mask[i] & fix->groupbit)) mine = 1;
+    MPI_Allreduce(&mine, &any, 1, MPI_INT, MPI_MAX, world);
+    if (any)
+      fail(lmp, FLERR, "{} {}: keyword shape ({}) differs from that of fix ice/buoyancy {} ({}) on the same atoms; "
+           "give both fixes the same shape", STYLE, id, shape.describe(lmp), fix->id,
+           buoy->particle_shape().describe(lmp));
+  }
+}
+
+FixIceDrag::Params FixIceDrag::evaluate() const
+{
+  Params p{};
+  p.rho = rho_w.value(lmp);
+  p.cd = cd.value(lmp);
+  p.level = level.value(lmp);
+  for (int k = 0; k < 3; k++) p.u[k] = current[k].value(lmp);
+  if (air) {
+    p.rho_a = rho_air.value(lmp);
+    p.cd_a = cd_air.value(lmp);
+    for (int k = 0; k < 3; k++) p.wind[k] = wind[k].value(lmp);
+  }
+  p.ch = skin ? skin_ch.value(lmp) : 0.0;
+  p.cr = rotational ? rot_cr.value(lmp) : 0.0;
+  if (shape.is_column()) {
+    p.height = shape.height(lmp);
+    p.rho_ice = shape.rho_ice(lmp);
+  }
+  if (dimension == 2 && (p.u[2] != 0.0 || p.wind[2] != 0.0)) {
+    const bool cur = p.u[2] != 0.0;
+    fail(lmp, FLERR, "{}: {} must be 0 in a 2d simulation, got {} (variable {})", STYLE,
+         cur ? "current uz" : "wind wz", cur ? p.u[2] : p.wind[2], (cur ? current[2] : wind[2]).text().substr(2));
+  }
+  return p;
+}
+
+// setup: the force of this step applies for one half kick only (v_n -> v_n+1/2), computed from v_n,
+// unless the run continues the last evaluation (run continued, or restart): then it is computed as that
+// evaluation did, from v_n-1/2 for two half kicks, and so equals the force of the uninterrupted run
+void FixIceDrag::setup(int /*vflag*/)
+{
+  check_shape_matches_buoyancy();
+  apply_terms(true);
+}
+
+// post_force: v holds v_n-1/2; the force acts in two half kicks, v_n+1/2 = v_n-1/2 + dt F/m
+void FixIceDrag::post_force(int /*vflag*/)
+{
+  apply_terms(false);
+}
+
+void FixIceDrag::apply_terms(bool setup)
+{
+  const Params p = evaluate();
+  const bool column = shape.is_column();
+  const int *mask = atom->mask;
+  total[0] = total[1] = total[2] = 0.0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit) || atom->rmass[i] <= 0.0 || (!column && atom->radius[i] <= 0.0)) continue;
+    // the velocities this force is computed from, and the kick it is computed for
+    const double *vi = atom->v[i];
+    const double *wi = rotational ? atom->omega[i] : nullptr;
+    double dt_kick = update->dt;
+    if (setup) {
+      if (const double *saved = velocities->resumed(i)) {
+        vi = saved;
+        wi = saved + 3;
+      } else {
+        dt_kick = 0.5 * update->dt;
+      }
+    }
+    drag_one(i, p, vi, wi, dt_kick);
+  }
+  reduced = false;
+}
+
+void FixIceDrag::drag_one(int i, const Params &p, const double *vi, const double *wi, double dt_kick)
+{
+  const bool column = shape.is_column();
+  const int ncomp = dimension == 3 ? 3 : 2;    // in-plane velocity components
+  const double r = atom->radius[i];
+  const double m = atom->rmass[i];
+  const double z = atom->x[i][axis];
+  double *f = atom->f[i];
+  // the particle's vertical extent, its immersion depth, and (columns) its footprint A = m/(rho_i H)
+  const double extent = column ? p.height : 2.0 * r;
+  const double footprint = column ? icedem::column_footprint(m, p.rho_ice, p.height) : 0.0;
+  const double h = column ? icedem::column_submerged_depth(p.height, z, p.level) : icedem::submerged_depth(r, z, p.level);
+  auto area = [&](double depth, double ch, double cv) {
+    return column ? icedem::column_projected_area(dimension, footprint, p.height, depth, ch, cv)
+                  : icedem::projected_area(dimension, r, depth, ch, cv);
+  };
+  auto wetted = [&]() {
+    return column ? icedem::column_wetted_surface(dimension, footprint, p.height, h)
+                  : icedem::wetted_surface(dimension, r, h);
+  };
+  double gsum[3] = {0.0, 0.0, 0.0}, ssum[3] = {0.0, 0.0, 0.0};
+
+  // form drag gamma = 0.5 rho Cd A(direction) |du|, frozen at v_n-1/2, toward the reference velocity uref
+  auto add_form = [&](const double *uref, double rho, double coeff, double depth) {
+    double du[3] = {0.0, 0.0, 0.0}, n2 = 0.0;
+    for (int k = 0; k < ncomp; k++) {
+      du[k] = uref[k] - vi[k];
+      n2 += du[k] * du[k];
+    }
+    if (n2 <= 0.0) return;
+    const double n = std::sqrt(n2);
+    const double cv = du[axis] / n;
+    const double ch = std::sqrt(std::max(0.0, 1.0 - cv * cv));
+    const double gamma = icedem::quadratic_coefficient(rho, coeff, area(depth, ch, cv)) * n;
+    for (int k = 0; k < ncomp; k++) {
+      gsum[k] += gamma;
+      ssum[k] += gamma * uref[k];
+    }
+  };
+
+  if (h > 0.0) {
+    if (p.cd > 0.0) add_form(p.u, p.rho, p.cd, h);
+    if (skin && p.ch > 0.0) {
+      // skin drag tau = rho_w Ch |du_h| du_h on the wetted surface, parallel to the water surface
+      double n2 = 0.0;
+      for (int k = 0; k < ncomp; k++)
+        if (k != axis) n2 += (p.u[k] - vi[k]) * (p.u[k] - vi[k]);
+      const double gamma = icedem::skin_drag_rate(p.rho, p.ch, wetted(), std::sqrt(n2));
+      for (int k = 0; k < ncomp; k++)
+        if (k != axis) {
+          gsum[k] += gamma;
+          ssum[k] += gamma * p.u[k];
+        }
+    }
+  }
+  if (air && h < extent && p.cd_a > 0.0 && p.rho_a > 0.0) add_form(p.wind, p.rho_a, p.cd_a, extent - h);
+
+  const double dt_over_m = dt_kick * force->ftm2v / m;
+  for (int k = 0; k < ncomp; k++) {
+    if (gsum[k] == 0.0) continue;
+    const double fd = icedem::implicit_drag(vi[k], f[k], gsum[k], ssum[k], dt_over_m);
+    f[k] += fd;
+    total[k] += fd;
+  }
+
+  if (rotational && h > 0.0 && p.cr > 0.0 && r > 0.0) {
+    // torque T = -0.5 rho_w Cr S_wet L^3 |omega| omega, lever arm L = r (sphere) or half the column's width;
+    // implicit with the integrator's inertia 2/5 m r^2
+    double *torque = atom->torque[i];
+    const int k0 = dimension == 3 ? 0 : 2;
+    double w2 = 0.0;
+    for (int k = k0; k < 3; k++) w2 += wi[k] * wi[k];
+    const double lever = column ? icedem::column_lever_arm(dimension, footprint) : r;
+    const double gamma = icedem::rotational_drag_rate(p.rho, p.cr, wetted(), lever, std::sqrt(w2));
+    const double dt_over_i = dt_kick * force->ftm2v / (icedem::kSphereInertia * m * r * r);
+    if (gamma > 0.0)
+      for (int k = k0; k < 3; k++) torque[k] += icedem::implicit_drag(wi[k], torque[k], gamma, 0.0, dt_over_i);
+  }
+}
+
+double FixIceDrag::compute_vector(int n)
+{
+  if (!reduced) {
+    MPI_Allreduce(total, total_all, 3, MPI_DOUBLE, MPI_SUM, world);
+    reduced = true;
+  }
+  return total_all[n];
+}

@@ -1,0 +1,104 @@
+/* ----------------------------------------------------------------------
+   IceDEM for LIGGGHTS: the launcher ice-liggghts. Stock LIGGGHTS has no
+   plugin command, so this program links libliggghts, creates the LAMMPS
+   object as LIGGGHTS's own main() does, adds IceDEM's styles to the
+   engine's registries, and then reads the input (-in file, or stdin).
+
+     mpirun -np N ice-liggghts -in in.deck [any LIGGGHTS command-line option]
+     ice-liggghts -ice-layout     check the registries the launcher relies on, then exit
+
+   docs/liggghts.md
+------------------------------------------------------------------------- */
+
+#include "fix_ice_buoyancy.h"
+#include "fix_ice_drag.h"
+#include "fix_ice_velocities.h"
+#include "ice_private_access.h"
+
+#include "comm.h"
+#include "input.h"
+#include "lammps.h"
+#include "modify.h"
+
+#include <cstdio>
+#include <cstring>
+#include <mpi.h>
+#include <string>
+#include <vector>
+
+using namespace LAMMPS_NS;
+
+namespace {
+
+template <typename T> Fix *create_fix(LAMMPS *lmp, int narg, char **arg)
+{
+  return new T(lmp, narg, arg);
+}
+
+// IceDEM's styles, as LIGGGHTS's style_*.h files would list them
+void register_styles(LAMMPS *lmp)
+{
+  auto &fixes = icedem_liggghts::fix_map(lmp->modify);
+  fixes["ice/buoyancy"] = &create_fix<FixIceBuoyancy>;
+  fixes["ice/drag"] = &create_fix<FixIceDrag>;
+  fixes[FixIceVelocities::STYLE] = &create_fix<FixIceVelocities>;
+}
+
+// -ice-layout: each registry read through ice_private_access.h must hold LIGGGHTS's own styles and,
+// after register_styles(), IceDEM's; prints one line per check and returns the number that failed
+int check_layout(LAMMPS *lmp)
+{
+  auto &fixes = icedem_liggghts::fix_map(lmp->modify);
+  auto &computes = icedem_liggghts::compute_map(lmp->modify);
+  struct Check {
+    const char *what;
+    bool ok;
+  };
+  const Check checks[] = {
+      {"Modify::fix_map holds fix gravity", fixes.count("gravity") == 1 && fixes["gravity"] != nullptr},
+      {"Modify::fix_map holds fix nve/sphere", fixes.count("nve/sphere") == 1 && fixes["nve/sphere"] != nullptr},
+      {"Modify::fix_map holds fix ice/buoyancy", fixes.count("ice/buoyancy") == 1},
+      {"Modify::fix_map holds fix ice/drag", fixes.count("ice/drag") == 1},
+      {"Modify::compute_map holds compute ke", computes.count("ke") == 1 && computes["ke"] != nullptr},
+      {"Modify::compute_map holds compute pair/gran/local",
+       computes.count("pair/gran/local") == 1 && computes["pair/gran/local"] != nullptr},
+  };
+  int failed = 0;
+  for (const auto &c : checks) {
+    if (lmp->comm->me == 0) std::printf("ice-liggghts layout: %s: %s\n", c.what, c.ok ? "ok" : "FAILED");
+    failed += c.ok ? 0 : 1;
+  }
+  if (lmp->comm->me == 0)
+    std::printf("ice-liggghts layout: %zu fixes, %zu computes registered; %d check(s) failed\n", fixes.size(),
+                computes.size(), failed);
+  return failed;
+}
+
+}    // namespace
+
+int main(int argc, char **argv)
+{
+  MPI_Init(&argc, &argv);
+  // our own option is taken out before LIGGGHTS parses the command line
+  bool layout = false;
+  std::vector<char *> args;
+  for (int i = 0; i < argc; i++) {
+    if (std::strcmp(argv[i], "-ice-layout") == 0) layout = true;
+    else args.push_back(argv[i]);
+  }
+  if (layout) {
+    static char log_none[] = "-log", none[] = "none", screen_flag[] = "-screen";
+    args.insert(args.end(), {log_none, none, screen_flag, none});
+  }
+  args.push_back(nullptr);
+  int nargs = static_cast<int>(args.size()) - 1;
+
+  auto *lmp = new LAMMPS(nargs, args.data(), MPI_COMM_WORLD);
+  register_styles(lmp);
+  int status = 0;
+  if (layout) status = check_layout(lmp) == 0 ? 0 : 1;
+  else lmp->input->file();
+  delete lmp;
+  MPI_Finalize();
+  return status;
+}
