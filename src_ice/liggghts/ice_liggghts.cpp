@@ -14,8 +14,10 @@
 #include "fix_ice_drag.h"
 #include "fix_ice_velocities.h"
 #include "ice_private_access.h"
+#include "pair_ice_contact.h"
 
 #include "comm.h"
+#include "force.h"
 #include "input.h"
 #include "lammps.h"
 #include "modify.h"
@@ -35,6 +37,11 @@ template <typename T> Fix *create_fix(LAMMPS *lmp, int narg, char **arg)
   return new T(lmp, narg, arg);
 }
 
+template <typename T> Pair *create_pair(LAMMPS *lmp)
+{
+  return new T(lmp);
+}
+
 // IceDEM's styles, as LIGGGHTS's style_*.h files would list them
 void register_styles(LAMMPS *lmp)
 {
@@ -42,6 +49,9 @@ void register_styles(LAMMPS *lmp)
   fixes["ice/buoyancy"] = &create_fix<FixIceBuoyancy>;
   fixes["ice/drag"] = &create_fix<FixIceDrag>;
   fixes[FixIceVelocities::STYLE] = &create_fix<FixIceVelocities>;
+  fixes[FixIceStore::STYLE] = &create_fix<FixIceStore>;
+  // Force::pair_map is public
+  (*lmp->force->pair_map)["ice/contact"] = &create_pair<PairIceContact>;
 }
 
 // -ice-layout: each registry read through ice_private_access.h must hold LIGGGHTS's own styles and,
@@ -59,6 +69,7 @@ int check_layout(LAMMPS *lmp)
       {"Modify::fix_map holds fix nve/sphere", fixes.count("nve/sphere") == 1 && fixes["nve/sphere"] != nullptr},
       {"Modify::fix_map holds fix ice/buoyancy", fixes.count("ice/buoyancy") == 1},
       {"Modify::fix_map holds fix ice/drag", fixes.count("ice/drag") == 1},
+      {"Force::pair_map holds pair_style ice/contact", lmp->force->pair_map->count("ice/contact") == 1},
       {"Modify::compute_map holds compute ke", computes.count("ke") == 1 && computes["ke"] != nullptr},
       {"Modify::compute_map holds compute pair/gran/local",
        computes.count("pair/gran/local") == 1 && computes["pair/gran/local"] != nullptr},

@@ -39,6 +39,21 @@ CASES = [
                                       "column H = 0.5, rho_i = 900"]),
 ]
 
+PAIR = "newton off on\npair_style ice/contact\n"    # pair off; bond stays (no change after the box)
+CASES += [
+    ("pair_style ice/contact rolling -1", ["Pair style ice/contact: rolling friction mu_r must be >= 0, got -1"]),
+    ("pair_style ice/contact spin 1", ["Pair style ice/contact: unknown keyword 'spin'"]),
+    ("pair_style ice/contact core 0.7", ["core (the crushable overlap", "must be in (0, 0.5), got 0.7"]),
+    ("pair_style ice/contact thickness 1", ["keyword thickness", "applies to 2d runs only"]),
+    (PAIR + "pair_coeff 1 1 1e7 0.3 0.3 0", ["pair_coeff needs 7 arguments 'I J E nu mu sigma_p zeta', got 6"]),
+    (PAIR + "pair_coeff 1 1 1e7 0.7 0.3 0 0.1", ["Poisson ratio nu must be in (-1, 0.5], got 0.7 (pair_coeff arg 4)"]),
+    (PAIR + "pair_coeff 1 1 stiff 0.3 0.3 0 0.1", ["Young's modulus E (pair_coeff arg 3) must be a number, got 'stiff'"]),
+    ("newton on\npair_style ice/contact\npair_coeff 1 1 1e7 0.3 0.3 0 0.1\nfix n all nve/sphere\nrun 0",
+     ["requires newton_pair off", "newton off"]),
+    (PAIR + "pair_coeff 1 1 1e9 0.3 0.3 0 0.1\nfix n all nve/sphere\ntimestep 0.1\nrun 1",
+     ["timestep 0.1 exceeds the critical contact step", "dtcheck no"]),
+]
+
 
 @pytest.mark.parametrize("command,words", CASES, ids=[c[0].split("\n")[0] for c in CASES])
 def test_bad_argument_names_style_and_argument(tmp_path, command, words):
