@@ -32,53 +32,21 @@ using icedem::Vec3;
 
 static const char *const STYLE = "Pair style ice/contact";
 
-PairIceContact::PairIceContact(LAMMPS *lmp) : Pair(lmp)
+PairIceContact::PairIceContact(LAMMPS *lmp) :
+    PairIceBase(lmp, "ice/contact", "ICE_CONTACT_HISTORY", H_NHIST, "sigma_p", "plastic limit sigma_p")
 {
-  require_si_units(lmp, STYLE);
-  single_enable = 0;
-  restartinfo = 1;
-  no_virial_fdotr_compute = 1;
-  nextra = 3;    // contacts, plastic contacts, sliding contacts
-  pvector = new double[nextra];
-  for (int k = 0; k < nextra; k++) pvector[k] = 0.0;
-  history = new ContactHistory(lmp, "ice/contact", "ICE_CONTACT_HISTORY", H_NHIST);
 }
 
 PairIceContact::~PairIceContact()
 {
-  delete[] pvector;
-  delete history;
-  if (allocated) {
-    memory->destroy(setflag);
-    memory->destroy(cutsq);
-    memory->destroy(E);
-    memory->destroy(nu);
-    memory->destroy(mu);
-    memory->destroy(sigma_p);
-    memory->destroy(zeta);
-    memory->destroy(laws);
-    delete[] maxrad;
-    delete[] minmass;
-  }
+  memory->destroy(laws);
 }
 
 void PairIceContact::allocate()
 {
-  allocated = 1;
+  PairIceBase::allocate();
   const int n = atom->ntypes + 1;
-  memory->create(setflag, n, n, "pair:setflag");
-  for (int i = 0; i < n; i++)
-    for (int j = 0; j < n; j++) setflag[i][j] = 0;
-  memory->create(cutsq, n, n, "pair:cutsq");
-  memory->create(E, n, n, "pair:E");
-  memory->create(nu, n, n, "pair:nu");
-  memory->create(mu, n, n, "pair:mu");
-  memory->create(sigma_p, n, n, "pair:sigma_p");
-  memory->create(zeta, n, n, "pair:zeta");
   memory->create(laws, n, n, "pair:laws");
-  maxrad = new double[n];
-  minmass = new double[n];
-  for (int i = 0; i < n; i++) maxrad[i] = minmass[i] = 0.0;
 }
 
 void PairIceContact::settings(int narg, char **arg)
@@ -88,15 +56,13 @@ void PairIceContact::settings(int narg, char **arg)
     if (iarg + 1 >= narg) fail(lmp, FLERR, "{}: keyword '{}' needs 1 value(s)", STYLE, key);
   };
   while (iarg < narg) {
+    if (const int used = parse_common_keyword(narg, arg, iarg)) {
+      iarg += used;
+      continue;
+    }
     const std::string key = arg[iarg];
     need(arg[iarg]);
-    if (key == "maxpartner") {
-      maxpartner = integer(lmp, STYLE, "keyword maxpartner", arg[iarg + 1]);
-      if (maxpartner < 1 || maxpartner > 1000)
-        fail(lmp, FLERR, "{}: maxpartner must be in [1, 1000], got {}", STYLE, maxpartner);
-    } else if (key == "dtcheck") {
-      dtcheck = logical(lmp, STYLE, "keyword dtcheck", arg[iarg + 1]);
-    } else if (key == "rolling") {
+    if (key == "rolling") {
       mu_roll = number(lmp, STYLE, "rolling friction mu_r", arg[iarg + 1]);
       if (mu_roll < 0.0) fail(lmp, FLERR, "{}: rolling friction mu_r must be >= 0, got {}", STYLE, mu_roll);
     } else if (key == "thickness") {
@@ -118,95 +84,20 @@ void PairIceContact::settings(int narg, char **arg)
   }
 }
 
-void PairIceContact::coeff(int narg, char **arg)
-{
-  if (narg != 7)
-    fail(lmp, FLERR, "{}: pair_coeff needs 7 arguments 'I J E nu mu sigma_p zeta', got {}", STYLE, narg);
-  if (!allocated) allocate();
-  int ilo, ihi, jlo, jhi;
-  force->bounds(arg[0], atom->ntypes, ilo, ihi);
-  force->bounds(arg[1], atom->ntypes, jlo, jhi);
-  const char *names[5] = {"Young's modulus E", "Poisson ratio nu", "friction coefficient mu",
-                          "plastic limit sigma_p", "damping ratio zeta"};
-  double val[5];
-  for (int k = 0; k < 5; k++)
-    val[k] = number(lmp, STYLE, format("{} (pair_coeff arg {})", names[k], k + 3), arg[k + 2]);
-  if (!(val[0] > 0.0)) fail(lmp, FLERR, "{}: {} must be > 0, got {} (pair_coeff arg 3)", STYLE, names[0], val[0]);
-  if (!(val[1] > -1.0 && val[1] <= 0.5))
-    fail(lmp, FLERR, "{}: {} must be in (-1, 0.5], got {} (pair_coeff arg 4)", STYLE, names[1], val[1]);
-  if (!(val[2] >= 0.0)) fail(lmp, FLERR, "{}: {} must be >= 0, got {} (pair_coeff arg 5)", STYLE, names[2], val[2]);
-  if (!(val[3] >= 0.0))
-    fail(lmp, FLERR, "{}: {} must be >= 0 (0 = no limit), got {} (pair_coeff arg 6)", STYLE, names[3], val[3]);
-  if (!(val[4] >= 0.0 && val[4] < 1.0))
-    fail(lmp, FLERR, "{}: {} must be in [0, 1), got {} (pair_coeff arg 7)", STYLE, names[4], val[4]);
-  for (int i = ilo; i <= ihi; i++)
-    for (int j = std::max(jlo, i); j <= jhi; j++) {
-      E[i][j] = val[0];
-      nu[i][j] = val[1];
-      mu[i][j] = val[2];
-      sigma_p[i][j] = val[3];
-      zeta[i][j] = val[4];
-      setflag[i][j] = 1;
-    }
-}
-
-// I != J without pair_coeff: as the LAMMPS adapter (docs/pair_ice_contact.md): E harmonic mean, nu
-// arithmetic mean, mu and zeta geometric means, sigma_p the smaller of the two non-zero values
-void PairIceContact::mix(int i, int j)
-{
-  E[i][j] = 2.0 * E[i][i] * E[j][j] / (E[i][i] + E[j][j]);
-  nu[i][j] = 0.5 * (nu[i][i] + nu[j][j]);
-  mu[i][j] = std::sqrt(mu[i][i] * mu[j][j]);
-  zeta[i][j] = std::sqrt(zeta[i][i] * zeta[j][j]);
-  const double si = sigma_p[i][i], sj = sigma_p[j][j];
-  sigma_p[i][j] = (si > 0.0 && sj > 0.0) ? std::min(si, sj) : std::max(si, sj);
-}
-
 void PairIceContact::init_style()
 {
-  if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
-    fail(lmp, FLERR, "{} requires per-atom radius, mass, omega and torque: use atom_style sphere", STYLE);
-  if (force->newton_pair)
-    fail(lmp, FLERR, "{} requires newton_pair off, so that each owner keeps its own copy of the contact "
-         "history: use 'newton off'", STYLE);
-  if (!comm->ghost_velocity)
-    fail(lmp, FLERR, "{} needs ghost-atom velocities: use 'communicate single vel yes'", STYLE);
-  if (atom->molecular)
-    fail(lmp, FLERR, "{}: bonded systems are not supported in LIGGGHTS (docs/liggghts.md)", STYLE);
-  gather_type_extremes();
-
+  check_common(0);
   const int n = atom->ntypes;
   int friction = 0, plastic = 0;
   for (int i = 1; i <= n; i++)
     for (int j = i; j <= n; j++) {
-      if (!setflag[i][j]) mix(i, j);
       if (mu[i][j] > 0.0) friction = 1;
-      if (sigma_p[i][j] > 0.0) plastic = 1;
+      if (strength[i][j] > 0.0) plastic = 1;
     }
-  history_active = friction || plastic;
-  history->init(maxpartner);
+  if (friction || plastic) history->init(maxpartner);
   // the code path is chosen here, once: disabled features cost nothing per pair
-  features = friction * 8 + plastic * 4 + (mu_roll > 0.0 ? 2 : 0) + (plastic && core > 0.0 ? 1 : 0);
+  const int features = friction * 8 + plastic * 4 + (mu_roll > 0.0 ? 2 : 0) + (plastic && core > 0.0 ? 1 : 0);
   evalfn = pick(features, std::make_integer_sequence<int, 16>{});
-
-  neighbor->request(this);    // a half list; with newton off, a pair across ranks is listed on both
-  velocities = FixIceVelocities::use(lmp, STYLE);
-  dt_checked = 0.0;
-}
-
-// per-type largest radius and smallest mass, for the cutoff and the time-step check
-void PairIceContact::gather_type_extremes()
-{
-  const int n = atom->ntypes;
-  std::vector<double> rloc(n + 1, 0.0), mloc(n + 1, -DBL_MAX);
-  for (int i = 0; i < atom->nlocal; i++) {
-    const int t = atom->type[i];
-    rloc[t] = std::max(rloc[t], atom->radius[i]);
-    mloc[t] = std::max(mloc[t], -atom->rmass[i]);
-  }
-  MPI_Allreduce(rloc.data(), maxrad, n + 1, MPI_DOUBLE, MPI_MAX, world);
-  MPI_Allreduce(mloc.data(), minmass, n + 1, MPI_DOUBLE, MPI_MAX, world);
-  for (int t = 0; t <= n; t++) minmass[t] = -minmass[t];
 }
 
 template <int... B>
@@ -216,60 +107,23 @@ PairIceContact::EvalFn PairIceContact::pick(int f, std::integer_sequence<int, B.
   return table[f];
 }
 
-double PairIceContact::init_one(int i, int j)
+// the core law's coefficients of type pair (i, j)
+void PairIceContact::set_law(int i, int j)
 {
-  if (!setflag[i][j]) mix(i, j);
-  for (auto p : {std::make_pair(i, j), std::make_pair(j, i)}) {
-    const int a = p.first, b = p.second;
-    E[a][b] = E[i][j];
-    nu[a][b] = nu[i][j];
-    mu[a][b] = mu[i][j];
-    sigma_p[a][b] = sigma_p[i][j];
-    zeta[a][b] = zeta[i][j];
-    const double ktr = icedem::tangential_stiffness_ratio(nu[i][j]);
-    laws[a][b] = icedem::BlockCoeff{E[i][j], ktr, std::sqrt(ktr), mu[i][j], sigma_p[i][j], zeta[i][j], mu_roll, core};
-  }
-  // contact reaches at most the sum of the largest radii of the two types
-  return maxrad[i] + maxrad[j];
+  const double ktr = icedem::tangential_stiffness_ratio(nu[i][j]);
+  laws[i][j] = icedem::BlockCoeff{E[i][j], ktr, std::sqrt(ktr), mu[i][j], strength[i][j], zeta[i][j], mu_roll, core};
 }
 
-// the critical step over all type pairs, as the LAMMPS adapter checks it (docs/pair_ice_contact.md):
-// the smaller of the normal and tangential modes' contact_critical_step (core/timestep.h) for the
-// stiffest k_n = E R*(largest radii) and the lightest atoms. Collective.
-void PairIceContact::check_time_step()
+// k_n / E = R* <= R* of the two types' largest radii
+double PairIceContact::stiffness_bound(int i, int j)
 {
-  const int n = atom->ntypes;
-  double worst = DBL_MAX;
-  int wi = 0, wj = 0;
-  for (int i = 1; i <= n; i++)
-    for (int j = i; j <= n; j++) {
-      if (maxrad[i] <= 0.0 || maxrad[j] <= 0.0 || minmass[i] <= 0.0 || minmass[j] <= 0.0) continue;
-      const double meff = icedem::effective_mass(minmass[i], minmass[j]);
-      const double kn = E[i][j] * icedem::effective_radius(maxrad[i], maxrad[j]);
-      const double kt = kn * icedem::tangential_stiffness_ratio(nu[i][j]);
-      const double dt_n = icedem::contact_critical_step(kn / meff, icedem::dashpot(zeta[i][j], kn, meff) / meff);
-      const double dt_t = icedem::contact_critical_step(
-          icedem::kTangentialModeFactor * kt / meff,
-          icedem::kTangentialModeFactor * icedem::dashpot(zeta[i][j], kt, meff) / meff);
-      if (std::min(dt_n, dt_t) < worst) {
-        worst = std::min(dt_n, dt_t);
-        wi = i;
-        wj = j;
-      }
-    }
-  if (update->dt > worst)
-    fail(lmp, FLERR, "{}: timestep {:.10g} exceeds the critical contact step {:.10g} (ratio {:.4f}) of types {} {} "
-         "(stiffest pair, lightest atoms, normal and tangential modes with damping ratio {}); reduce the timestep "
-         "or use pair_style keyword 'dtcheck no'", STYLE, update->dt, worst, update->dt / worst, wi, wj,
-         zeta[wi][wj]);
-  dt_checked = update->dt;
+  if (maxrad[i] <= 0.0 || maxrad[j] <= 0.0) return 0.0;
+  return icedem::effective_radius(maxrad[i], maxrad[j]);
 }
 
 void PairIceContact::compute(int eflag, int vflag)
 {
-  if (eflag || vflag) ev_setup(eflag, vflag);
-  else evflag = vflag_fdotr = 0;
-  if (dtcheck && update->dt != dt_checked) check_time_step();
+  begin_compute(eflag, vflag);
   (this->*evalfn)();
 }
 
@@ -280,8 +134,7 @@ template <bool FRICTION, bool PLASTIC, bool ROLLING, bool CORE> void PairIceCont
   constexpr bool HISTORY = FRICTION || PLASTIC;
   constexpr bool TORQUE = FRICTION || ROLLING;
   double **x = atom->x, **f = atom->f, **torque = atom->torque;
-  double **v = atom->v, **omega = atom->omega;
-  if (update->setupflag) velocities->setup_velocities(v, omega);    // a continued run: the saved ones
+  double **v = vel, **omega = omg;
   const double *radius = atom->radius, *rmass = atom->rmass;
   const int *tag = atom->tag, *type = atom->type;
   const int nlocal = atom->nlocal;
@@ -367,71 +220,19 @@ template <bool FRICTION, bool PLASTIC, bool ROLLING, bool CORE> void PairIceCont
 
 void PairIceContact::write_restart_settings(FILE *fp)
 {
-  fwrite(&maxpartner, sizeof(int), 1, fp);
-  fwrite(&dtcheck, sizeof(int), 1, fp);
   fwrite(&mu_roll, sizeof(double), 1, fp);
   fwrite(&thickness2d, sizeof(double), 1, fp);
   fwrite(&core, sizeof(double), 1, fp);
 }
 
-namespace {
-void read_or_fail(LAMMPS *lmp, void *dst, size_t size, FILE *fp)
-{
-  if (fread(dst, size, 1, fp) != 1) fail_one(lmp, FLERR, "{}: the restart file ends early", STYLE);
-}
-}    // namespace
-
 void PairIceContact::read_restart_settings(FILE *fp, const int, const int)
 {
   if (comm->me == 0) {
-    read_or_fail(lmp, &maxpartner, sizeof(int), fp);
-    read_or_fail(lmp, &dtcheck, sizeof(int), fp);
-    read_or_fail(lmp, &mu_roll, sizeof(double), fp);
-    read_or_fail(lmp, &thickness2d, sizeof(double), fp);
-    read_or_fail(lmp, &core, sizeof(double), fp);
+    read_or_fail(&mu_roll, sizeof(double), fp);
+    read_or_fail(&thickness2d, sizeof(double), fp);
+    read_or_fail(&core, sizeof(double), fp);
   }
-  MPI_Bcast(&maxpartner, 1, MPI_INT, 0, world);
-  MPI_Bcast(&dtcheck, 1, MPI_INT, 0, world);
   MPI_Bcast(&mu_roll, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&thickness2d, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&core, 1, MPI_DOUBLE, 0, world);
-}
-
-void PairIceContact::write_restart(FILE *fp)
-{
-  write_restart_settings(fp);
-  for (int i = 1; i <= atom->ntypes; i++)
-    for (int j = i; j <= atom->ntypes; j++) {
-      fwrite(&setflag[i][j], sizeof(int), 1, fp);
-      if (setflag[i][j]) {
-        double vals[5] = {E[i][j], nu[i][j], mu[i][j], sigma_p[i][j], zeta[i][j]};
-        fwrite(vals, sizeof(double), 5, fp);
-      }
-    }
-}
-
-void PairIceContact::read_restart(FILE *fp, const int major, const int minor)
-{
-  read_restart_settings(fp, major, minor);
-  allocate();
-  for (int i = 1; i <= atom->ntypes; i++)
-    for (int j = i; j <= atom->ntypes; j++) {
-      if (comm->me == 0) read_or_fail(lmp, &setflag[i][j], sizeof(int), fp);
-      MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
-      if (!setflag[i][j]) continue;
-      double vals[5];
-      if (comm->me == 0) read_or_fail(lmp, vals, 5 * sizeof(double), fp);
-      MPI_Bcast(vals, 5, MPI_DOUBLE, 0, world);
-      E[i][j] = vals[0];
-      nu[i][j] = vals[1];
-      mu[i][j] = vals[2];
-      sigma_p[i][j] = vals[3];
-      zeta[i][j] = vals[4];
-    }
-}
-
-double PairIceContact::memory_usage()
-{
-  const int n = atom->ntypes + 1;
-  return static_cast<double>(n) * n * (5 * sizeof(double) + sizeof(icedem::BlockCoeff) + sizeof(int));
 }
