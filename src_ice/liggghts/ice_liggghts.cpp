@@ -15,6 +15,7 @@
 #include "fix_ice_velocities.h"
 #include "ice_private_access.h"
 #include "pair_ice_contact.h"
+#include "pair_ice_floe.h"
 
 #include "comm.h"
 #include "force.h"
@@ -52,6 +53,7 @@ void register_styles(LAMMPS *lmp)
   fixes[FixIceStore::STYLE] = &create_fix<FixIceStore>;
   // Force::pair_map is public
   (*lmp->force->pair_map)["ice/contact"] = &create_pair<PairIceContact>;
+  (*lmp->force->pair_map)["ice/floe"] = &create_pair<PairIceFloe>;
 }
 
 // -ice-layout: each registry read through ice_private_access.h must hold LIGGGHTS's own styles and,
@@ -70,6 +72,7 @@ int check_layout(LAMMPS *lmp)
       {"Modify::fix_map holds fix ice/buoyancy", fixes.count("ice/buoyancy") == 1},
       {"Modify::fix_map holds fix ice/drag", fixes.count("ice/drag") == 1},
       {"Force::pair_map holds pair_style ice/contact", lmp->force->pair_map->count("ice/contact") == 1},
+      {"Force::pair_map holds pair_style ice/floe", lmp->force->pair_map->count("ice/floe") == 1},
       {"Modify::compute_map holds compute ke", computes.count("ke") == 1 && computes["ke"] != nullptr},
       {"Modify::compute_map holds compute pair/gran/local",
        computes.count("pair/gran/local") == 1 && computes["pair/gran/local"] != nullptr},

@@ -10,7 +10,7 @@ def test_registries_hold_the_engines_and_icedems_styles():
     proc = subprocess.run([str(LAUNCHER), "-ice-layout"], capture_output=True, text=True, timeout=60)
     lines = [line for line in proc.stdout.splitlines() if line.startswith("ice-liggghts layout:")]
     checks = [line for line in lines if line.endswith(": ok") or line.endswith(": FAILED")]
-    assert proc.returncode == 0 and len(checks) == 7 and all(c.endswith(": ok") for c in checks), proc.stdout
+    assert proc.returncode == 0 and len(checks) == 8 and all(c.endswith(": ok") for c in checks), proc.stdout
     # LIGGGHTS 3.8 registers about a hundred fixes and forty computes; a map read at the wrong
     # offset would be empty or garbage
     summary = lines[-1].split(":")[1].split()
