@@ -15,6 +15,10 @@
      forward_comm()      pack_comm/unpack_comm instead of the *_forward_comm pair;
                          pack_comm returns the number of values PER ATOM (the
                          engine multiplies it by the atom count), not the total
+
+   The non-central virial needs nothing here: LIGGGHTS 3.8's Pair has
+   ev_tally_xyz (force and separation vectors), which the pair styles call as
+   in LAMMPS; tests/liggghts/test_contact.py compares the pair virial tensor.
 ------------------------------------------------------------------------- */
 
 #ifndef ICEDEM_LIGGGHTS_COMPAT_H

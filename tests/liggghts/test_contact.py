@@ -67,9 +67,25 @@ fix nve all nve/sphere
 dump d all custom {every} pile.dump id radius x y z vx vy vz
 {fmt}
 timestep 0.001
-thermo 500
+compute t all temp
+compute pr all pressure t pair
+thermo_style custom step c_pr c_pr[1] c_pr[4] c_pr[6]
+thermo_modify format float %.15g
+thermo 100
 run {steps}
 """ + ("write_restart pile.restart\n" if restart else "")
+
+
+def thermo_table(log):
+    """The last thermo table of a log as an array (the engines head the columns differently)."""
+    lines = log.read_text(errors="replace").splitlines()
+    head = max(k for k, line in enumerate(lines) if line.split()[:1] == ["Step"])
+    rows = []
+    for line in lines[head + 1:]:
+        if line.startswith("Loop time"):
+            break
+        rows.append([float(v) for v in line.split()])
+    return np.array(rows)
 
 
 def overlapping_pairs(frame):
@@ -95,6 +111,12 @@ def test_rubble_pile_matches_lammps_to_round_off(tmp_path):
     for step in sorted(a):
         print(f"step {step}: largest relative difference {relative_difference({0: a[step]}, {0: b[step]}, COLUMNS):.1e}")
     assert relative_difference(a, b, COLUMNS) < 1e-9
+    # the pair virial (pressure, xx, xy, yz), friction's non-central part included: tallied with the
+    # force on a and the separation x_a - x_b, as in LAMMPS
+    ours_p = thermo_table(ours.workdir / "log.liggghts")
+    theirs_p = thermo_table(tmp_path / "lammps" / "log.lammps")
+    assert ours_p.shape == theirs_p.shape == (steps // 100 + 1, 5) and np.max(np.abs(ours_p[:, 1:])) > 0
+    assert np.array_equal(ours_p, theirs_p)
 
 
 def test_rubble_pile_on_two_ranks_and_through_a_restart(tmp_path):
