@@ -14,40 +14,15 @@
 
 #include "bond.h"
 #include "ice_beam_breaks.h"
+#include "ice_beam_slot.h"
 
 #include <vector>
 
 namespace LAMMPS_NS {
 
-class BondIceBeam : public Bond, public IceBreakSource {
+class BondIceBeam : public Bond, public IceBreakSource, public IceBeamSlot {
  public:
-  // layout of one bond slot in the ICE/STORE row of its atom (values per bond: NV)
-  enum Slot {
-    R0 = 0,          // reference length; 0 = not set yet
-    D1 = 1,          // bond direction in body frame of particle 1 (3D: 3, 2D: 2 values)
-    D2 = 4,          // ... of particle 2
-    P1 = 7,          // section height axis in body frame of particle 1 (3D only)
-    P2 = 10,         // ... of particle 2
-    KA = 13,         // EA/L0
-    KT = 14,         // GJ/L0
-    KDH = 15,        // bending constants, height plane (2D: the one plane)
-    KOH = 16,
-    KDW = 17,        // bending constants, width plane
-    KOW = 18,
-    CA = 19,         // damping: axial, symmetric (shear), antisymmetric (bending), torsion
-    CS = 20,
-    CR = 21,
-    CT = 22,
-    FA = 23,         // failure constants: 1/A, c_h/I_h, c_w/I_w, alpha_s/A, c_t/J
-    FH = 24,
-    FW = 25,
-    FS = 26,
-    FT = 27,
-    TAG1 = 28,       // atom IDs of particles 1 and 2: a slot whose IDs do not match the bond
-    TAG2 = 29,       //   (a bond list reordered by another command) is set up afresh
-    NV = 30
-  };
-
+  // the slot layout (R0, D1, ..., NV) is IceBeamSlot's (ice_beam_slot.h)
   BondIceBeam(class LAMMPS *);
   ~BondIceBeam() override;
   void compute(int, int) override;

@@ -1,6 +1,6 @@
 /* -*- c++ -*- ----------------------------------------------------------
    IceDEM: bond_style ice/beam, internal: one bond evaluated from its slot
-   state (bond_ice_beam.h, BondIceBeam::Slot) through the core beam laws.
+   state (ice_beam_slot.h) through the core beam laws.
    Used by the force loop (bond_ice_beam_kernel.cpp) and by the per-bond
    output (bond_ice_beam_slots.cpp); not a public header.
 ------------------------------------------------------------------------- */
@@ -8,8 +8,8 @@
 #ifndef ICEDEM_BOND_ICE_BEAM_KERNEL_H
 #define ICEDEM_BOND_ICE_BEAM_KERNEL_H
 
-#include "bond_ice_beam.h"
 #include "core/beam.h"
+#include "ice_beam_slot.h"
 
 namespace LAMMPS_NS {
 namespace IceBeamKernel {
@@ -19,28 +19,28 @@ using icedem::Vec3;
 inline icedem::BeamStiffness stiffness_of(const double *s)
 {
   icedem::BeamStiffness k;
-  k.k_a = s[BondIceBeam::KA];
-  k.k_t = s[BondIceBeam::KT];
-  k.kd_h = s[BondIceBeam::KDH];
-  k.ko_h = s[BondIceBeam::KOH];
-  k.kd_w = s[BondIceBeam::KDW];
-  k.ko_w = s[BondIceBeam::KOW];
+  k.k_a = s[IceBeamSlot::KA];
+  k.k_t = s[IceBeamSlot::KT];
+  k.kd_h = s[IceBeamSlot::KDH];
+  k.ko_h = s[IceBeamSlot::KOH];
+  k.kd_w = s[IceBeamSlot::KDW];
+  k.ko_w = s[IceBeamSlot::KOW];
   return k;
 }
 
 inline icedem::StressFactors factors_of(const double *s)
 {
-  return {s[BondIceBeam::FA], s[BondIceBeam::FH], s[BondIceBeam::FW], s[BondIceBeam::FS],
-          s[BondIceBeam::FT]};
+  return {s[IceBeamSlot::FA], s[IceBeamSlot::FH], s[IceBeamSlot::FW], s[IceBeamSlot::FS],
+          s[IceBeamSlot::FT]};
 }
 
 inline icedem::BeamDamping damping_of(const double *s)
 {
   icedem::BeamDamping c;
-  c.c_a = s[BondIceBeam::CA];
-  c.c_s = s[BondIceBeam::CS];
-  c.c_r = s[BondIceBeam::CR];
-  c.c_t = s[BondIceBeam::CT];
+  c.c_a = s[IceBeamSlot::CA];
+  c.c_s = s[IceBeamSlot::CS];
+  c.c_r = s[IceBeamSlot::CR];
+  c.c_t = s[IceBeamSlot::CT];
   return c;
 }
 
@@ -62,17 +62,17 @@ ICEDEM_HOT void evaluate(const double *s, const double *x1, const double *x2, co
                      const double *v1, const double *v2, const double *w1, const double *w2, bool iso,
                      Eval &out, bool want_energy)
 {
-  const double L0 = s[BondIceBeam::R0];
+  const double L0 = s[IceBeamSlot::R0];
   const icedem::BeamStiffness k = stiffness_of(s);
   if (DIM3) {
     const Vec3 del{x2[0] - x1[0], x2[1] - x1[1], x2[2] - x1[2]};
     // 3D: q1, q2 point at the particles' rotation matrices (row-major 3x3, rotation_matrix())
     const icedem::Rot3 &ra = *reinterpret_cast<const icedem::Rot3 *>(q1);
     const icedem::Rot3 &rb = *reinterpret_cast<const icedem::Rot3 *>(q2);
-    const Vec3 a1 = icedem::apply(ra, s + BondIceBeam::D1);
-    const Vec3 b1 = icedem::apply(ra, s + BondIceBeam::P1);
-    const Vec3 a2 = icedem::apply(rb, s + BondIceBeam::D2);
-    const Vec3 b2 = icedem::apply(rb, s + BondIceBeam::P2);
+    const Vec3 a1 = icedem::apply(ra, s + IceBeamSlot::D1);
+    const Vec3 b1 = icedem::apply(ra, s + IceBeamSlot::P1);
+    const Vec3 a2 = icedem::apply(rb, s + IceBeamSlot::D2);
+    const Vec3 b2 = icedem::apply(rb, s + IceBeamSlot::P2);
     const icedem::BeamKinematics3 kin = icedem::beam_kinematics_3d(del, a1, a2, b1, b2, L0);
     icedem::BeamRates3 rates;
     icedem::BeamDamping c;
@@ -93,8 +93,8 @@ ICEDEM_HOT void evaluate(const double *s, const double *x1, const double *x2, co
   } else {
     const double dx = x2[0] - x1[0], dy = x2[1] - x1[1];
     double a1x, a1y, a2x, a2y;
-    icedem::rotate_2d(q1, s[BondIceBeam::D1], s[BondIceBeam::D1 + 1], a1x, a1y);
-    icedem::rotate_2d(q2, s[BondIceBeam::D2], s[BondIceBeam::D2 + 1], a2x, a2y);
+    icedem::rotate_2d(q1, s[IceBeamSlot::D1], s[IceBeamSlot::D1 + 1], a1x, a1y);
+    icedem::rotate_2d(q2, s[IceBeamSlot::D2], s[IceBeamSlot::D2 + 1], a2x, a2y);
     const icedem::BeamKinematics2 kin = icedem::beam_kinematics_2d(dx, dy, a1x, a1y, a2x, a2y, L0);
     icedem::BeamDamping c;
     double vx = 0.0, vy = 0.0, om1 = 0.0, om2 = 0.0;

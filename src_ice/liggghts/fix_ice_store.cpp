@@ -38,6 +38,10 @@ void FixIceStore::setup_store()
   atom->add_callback(0);    // grow
   atom->add_callback(1);    // restart
   for (int i = 0; i < atom->nlocal; i++) set_arrays(i);
+  // the rows are set: LIGGGHTS's Modify::setup would call set_arrays again on every atom of a fix
+  // created since the last run, after that run's setup force evaluation, wiping what a style
+  // created in init_style (bond_style ice/beam's reference state) stored there
+  just_created = 0;
 }
 
 FixIceStore::~FixIceStore()

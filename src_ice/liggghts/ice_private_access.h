@@ -4,6 +4,8 @@
 
    Why: LIGGGHTS 3.8 registers fixes and computes in Modify::fix_map and
    Modify::compute_map, which are private, and it has no plugin command.
+   Its bond-list builder (Neighbor::bond_build) is private too, and
+   bond_style ice/beam must switch it to the partial builder.
    The launcher (ice_liggghts.cpp) must add IceDEM's styles to those maps
    without editing LIGGGHTS's headers or rebuilding the library.
 
@@ -28,6 +30,7 @@
 #define ICEDEM_LIGGGHTS_PRIVATE_ACCESS_H
 
 #include "modify.h"
+#include "neighbor.h"
 
 #include <map>
 #include <string>
@@ -55,8 +58,22 @@ struct ModifyComputeMap {
   friend type member_of(ModifyComputeMap);
 };
 
+// Neighbor::bond_build, the bond-list builder Neighbor::init() chose, and Neighbor::bond_partial,
+// the builder that skips bonds of type <= 0 (bond_style ice/beam breaks bonds mid-run)
+using BondBuilder = void (LAMMPS_NS::Neighbor::*)();
+struct NeighborBondBuild {
+  using type = BondBuilder LAMMPS_NS::Neighbor::*;
+  friend type member_of(NeighborBondBuild);
+};
+struct NeighborBondPartial {
+  using type = BondBuilder;
+  friend type member_of(NeighborBondPartial);
+};
+
 template struct PrivateMember<ModifyFixMap, &LAMMPS_NS::Modify::fix_map>;
 template struct PrivateMember<ModifyComputeMap, &LAMMPS_NS::Modify::compute_map>;
+template struct PrivateMember<NeighborBondBuild, &LAMMPS_NS::Neighbor::bond_build>;
+template struct PrivateMember<NeighborBondPartial, &LAMMPS_NS::Neighbor::bond_partial>;
 
 // the registries the launcher adds IceDEM's styles to
 inline FixMap &fix_map(LAMMPS_NS::Modify *modify)
@@ -66,6 +83,13 @@ inline FixMap &fix_map(LAMMPS_NS::Modify *modify)
 inline ComputeMap &compute_map(LAMMPS_NS::Modify *modify)
 {
   return *(modify->*member_of(ModifyComputeMap{}));
+}
+
+// build the bond list with the partial builder from now on (Neighbor::init() chooses it only
+// when some bond type is already <= 0)
+inline void use_partial_bond_list(LAMMPS_NS::Neighbor *neighbor)
+{
+  neighbor->*member_of(NeighborBondBuild{}) = member_of(NeighborBondPartial{});
 }
 
 }    // namespace icedem_liggghts

@@ -63,9 +63,8 @@ void PairIceFloe::settings(int narg, char **arg)
       (key == "rho_w" ? rho_w : key == "rho_i" ? rho_i : gravity) = val;
     } else if (key == "ridging") {
       if (logical(lmp, STYLE, "keyword ridging", arg[iarg + 1]))
-        fail(lmp, FLERR, "{}: ridging yes is not available in LIGGGHTS: it changes the floes' radii and needs the "
-             "disc inertia of the current radius (fix nve/sphere disc), which LIGGGHTS 3.8 lacks "
-             "(docs/liggghts.md)", STYLE);
+        fail(lmp, FLERR, "{}: ridging yes is not available in LIGGGHTS yet: the radius changes it makes, and their "
+             "communication to the ghosts, are not ported (docs/liggghts.md)", STYLE);
     } else if (key == "heal") {
       heal_tau = number(lmp, STYLE, "heal time tau", arg[iarg + 1]);
       if (heal_tau < 0.0)

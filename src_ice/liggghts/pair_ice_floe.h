@@ -10,8 +10,8 @@
      pair_coeff I J E nu mu K_Ic zeta
      fix ID all property/atom thickness scalar yes yes no H     (the floe thickness)
 
-   Ridging (keyword ridging yes) is refused: it changes the radii and needs
-   the disc inertia of the current radius (docs/liggghts.md).
+   Ridging (keyword ridging yes) is refused: the radius changes it makes,
+   and their communication to the ghosts, are not ported yet (docs/liggghts.md).
    docs/pair_ice_floe.md, docs/liggghts.md
 ------------------------------------------------------------------------- */
 

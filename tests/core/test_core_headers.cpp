@@ -8,6 +8,7 @@
 #include "core/floe_contact.h"
 #include "core/drag.h"
 #include "core/floe.h"
+#include "core/orientation.h"
 #include "core/timestep.h"
 #include "core/vec3.h"
 

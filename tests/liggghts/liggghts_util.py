@@ -93,3 +93,16 @@ def relative_difference(a, b, columns):
             scale = np.maximum(np.maximum(np.abs(a[step][c]), np.abs(b[step][c])), 1.0)
             worst = max(worst, float(np.max(np.abs(a[step][c] - b[step][c]) / scale)))
     return worst
+
+
+def thermo_table(log):
+    """The last thermo table of a log file (either engine) as an array (the engines head the
+    columns differently)."""
+    lines = Path(log).read_text(errors="replace").splitlines()
+    head = max(k for k, line in enumerate(lines) if line.split()[:1] == ["Step"])
+    rows = []
+    for line in lines[head + 1:]:
+        if line.startswith("Loop time"):
+            break
+        rows.append([float(v) for v in line.split()])
+    return np.array(rows)

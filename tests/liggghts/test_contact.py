@@ -17,7 +17,7 @@ import numpy as np
 import pytest
 
 from icedem import deck
-from .liggghts_util import read_dump, relative_difference, run
+from .liggghts_util import read_dump, relative_difference, run, thermo_table
 
 COLUMNS = ["x", "y", "z", "vx", "vy", "vz"]
 
@@ -74,18 +74,6 @@ thermo_modify format float %.15g
 thermo 100
 run {steps}
 """ + ("write_restart pile.restart\n" if restart else "")
-
-
-def thermo_table(log):
-    """The last thermo table of a log as an array (the engines head the columns differently)."""
-    lines = log.read_text(errors="replace").splitlines()
-    head = max(k for k, line in enumerate(lines) if line.split()[:1] == ["Step"])
-    rows = []
-    for line in lines[head + 1:]:
-        if line.startswith("Loop time"):
-            break
-        rows.append([float(v) for v in line.split()])
-    return np.array(rows)
 
 
 def overlapping_pairs(frame):

@@ -53,7 +53,7 @@ CASES += [
     (PAIR + "pair_coeff 1 1 1e9 0.3 0.3 0 0.1\nfix n all nve/sphere\ntimestep 0.1\nrun 1",
      ["timestep 0.1 exceeds the critical contact step", "dtcheck no"]),
     ("pair_style ice/floe rho_w 1025 rho_i 900 g 9.81 ridging yes",
-     ["Pair style ice/floe: ridging yes is not available in LIGGGHTS", "disc inertia"]),
+     ["Pair style ice/floe: ridging yes is not available in LIGGGHTS yet", "not ported"]),
     ("pair_style ice/floe rho_w 1025 rho_i 1100 g 9.81", ["rho_i = 1100 must be below the water density rho_w = 1025"]),
     ("pair_style ice/floe rho_w 1025", ["needs the hydrostatic parameters"]),
     ("newton off on\npair_style ice/floe rho_w 1025 rho_i 900 g 9.81\npair_coeff 1 1 1e9 0.3 0.5 2e5 0.3\n"

@@ -5,9 +5,9 @@ so neighbours start 1 m into each other, driven together and apart by a velocity
 formula of position (the same start on any rank count). Every first contact fails at once
 (k_n delta = 1e9 N against K_Ic h^1.5 = 2e5 N) and turns into a slip surface, so the history
 carries the failed flag, the plastic offset and the tangential spring. Both engines run the same
-core law (core/floe_contact.h); LIGGGHTS has no 'fix nve/sphere disc', so the LAMMPS run here
-uses the sphere inertia too (docs/liggghts.md). Then 2 ranks, and a write_restart/read_restart
-split, against the uninterrupted run.
+core law (core/floe_contact.h); LIGGGHTS's fix nve/sphere gives a particle in 2D the inertia of a
+disc, as LAMMPS's fix nve/sphere disc does (docs/liggghts.md), and the spins are compared too.
+Then 2 ranks, and a write_restart/read_restart split, against the uninterrupted run.
 """
 
 import math
@@ -18,7 +18,7 @@ import numpy as np
 from icedem import deck
 from .liggghts_util import read_dump, relative_difference, run
 
-COLUMNS = ["x", "y", "vx", "vy"]
+COLUMNS = ["x", "y", "vx", "vy", "omegaz"]
 RHO_W, RHO_I, G = 1025.0, 900.0, 9.81
 
 
@@ -54,14 +54,14 @@ pair_style ice/floe rho_w {RHO_W} rho_i {RHO_I} g {G} heal 20
 pair_coeff 1 1 1e9 0.3 0.5 2e5 0.3
 """ if not resume else f"newton off\nprocessors * 1 1\nread_restart field.restart\n{thickness}\n"
     fmt = ("dump_modify d sort id format float %.15g" if lammps
-           else 'dump_modify d sort id format "%d %.15g %.15g %.15g %.15g"')
+           else 'dump_modify d sort id format "%d %.15g %.15g %.15g %.15g %.15g"')
     return setup + f"""
 {"comm_modify vel yes" if lammps else "communicate single vel yes"}
 neighbor 2 bin
 neigh_modify every 1 delay 0 check yes
-fix nve all nve/sphere
+fix nve all nve/sphere{" disc" if lammps else ""}
 fix e2d all enforce2d
-dump d all custom 100 field.dump id x y vx vy
+dump d all custom 100 field.dump id x y vx vy omegaz
 {fmt}
 {"compute p all pair ice/floe" if lammps else ""}
 {"thermo_style custom step c_p[1] c_p[2] c_p[3]" if lammps else ""}

@@ -1,0 +1,86 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   IceDEM for LIGGGHTS: bond_style ice/beam, the breakable co-rotational
+   beam of the LAMMPS adapter (docs/bond_ice_beam.md) between particles
+   whose orientation fix ice/orient carries. Each bond is evaluated by the
+   LAMMPS adapter's kernel (lammps/bond_ice_beam_kernel.h) on the same slot
+   state (lammps/ice_beam_slot.h), through the core beam laws. LIGGGHTS has
+   no bond registry: the launcher interposes Force::new_bond (ice_liggghts.cpp).
+
+   bond_style ice/beam [break yes|no] [timoshenko yes|no] [dtcheck yes|no]
+                       [simd no] [inertia sphere|disc] [up ux uy uz]
+   bond_coeff T E nu sigma_t tau_s zeta [section circle R | section rect W H]
+
+   docs/liggghts.md
+------------------------------------------------------------------------- */
+
+#ifndef ICEDEM_LIGGGHTS_BOND_ICE_BEAM_H
+#define ICEDEM_LIGGGHTS_BOND_ICE_BEAM_H
+
+#include "bond.h"
+#include "lammps/ice_beam_breaks.h"
+#include "lammps/ice_beam_slot.h"
+
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class BondIceBeam : public Bond, public IceBreakSource, public IceBeamSlot {
+ public:
+  BondIceBeam(class LAMMPS *);
+  ~BondIceBeam();
+  void compute(int, int);
+  void settings(int, char **);
+  void coeff(int, char **);
+  void init_style();
+  double equilibrium_distance(int);
+  void write_restart(FILE *);
+  void read_restart(FILE *);
+  void write_data(FILE *);
+  double single(int, double, int, int, double &);
+
+  // services for the IceDEM computes and fix ice/beam/breaks, as in the LAMMPS adapter
+  double critical_timestep();            // smallest 2/omega over the bonded lattice (collective)
+  int local_state(int n, double *out);   // bondlist entry n -> tag1 tag2 ratio N M V T (0: not counted)
+  static constexpr int NLOCAL_OUT = 7;
+  int nbroken_local();                   // broken bonds owned by this rank, counted once
+
+ private:
+  enum SectionKind { SECTION_MIN_RADIUS = 0, SECTION_CIRCLE = 1, SECTION_RECT = 2 };
+  enum InertiaKind { INERTIA_DEFAULT = -1, INERTIA_SPHERE = 0, INERTIA_DISC = 1 };
+  double *E = nullptr, *nu = nullptr, *sigma_t = nullptr, *tau_s = nullptr, *zeta = nullptr;
+  double *sec_a = nullptr, *sec_b = nullptr;
+  int *section_kind = nullptr;
+  int break_flag = 1, timoshenko_flag = 0, dtcheck_flag = 1, inertia_kind = INERTIA_DEFAULT;
+  double up[3] = {0.0, 0.0, 1.0};
+
+  int dim3 = 1, damp_flag = 0;
+  double inertia_factor = 0.4, dt_inertia_factor = 0.4;
+  double dt_checked = 0.0;
+  bool refresh_constants = true;
+
+  class FixIceStore *store = nullptr;
+  class FixIceOrient *orient = nullptr;
+  class FixIceVelocities *velocities = nullptr;
+  std::vector<IceBreakListener *> breaks;    // every fix ice/beam/breaks, told of each break
+  int *slot = nullptr;
+  double **rotm = nullptr;
+  int maxslot = 0, nslot = -1, maxrot = 0;
+  bigint slot_lastcall = -1;
+
+  void allocate();
+  void check_orientation_integration();
+  void check_time_step();
+  void use_partial_bond_list();
+  void map_slots();
+  void set_reference(int n);
+  void write_state(int n, const double *s);
+  void fill_constants(int type, int a, int b, double *s) const;
+  int find_slot(int i, int partner, int type) const;
+  void break_bond(int n, double ratio);
+  void tally(int i, int j, int nlocal, double ebond, const double *fi, const double *del);
+  template <int DIM3, int BREAK, int DAMP> void eval(double **v, double **omega);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
