@@ -288,6 +288,24 @@ void BondIceBeam::check_orientation_integration()
        static_cast<long long>(nbad_all), first_all, orient->id, FixIceOrient::STYLE);
 }
 
+/* ----------------------------------------------------------------------
+   LIGGGHTS 3.8 sizes the ghost shell by the neighbour cutoff alone (current
+   LAMMPS adds the bond length): a bond longer than it loses its partner once
+   the two owners are on different ranks ("Bond atoms missing"). Checked at
+   every setup, collectively.
+------------------------------------------------------------------------- */
+
+void BondIceBeam::check_ghost_cutoff()
+{
+  const double longest = 1.5 * equilibrium_distance(0);
+  double cut = std::fmin(comm->cutghost[0], comm->cutghost[1]);
+  if (dim3) cut = std::fmin(cut, comm->cutghost[2]);
+  if (comm->nprocs > 1 && longest > cut)
+    fail(lmp, FLERR, "{}: the longest bond ({:.6g}) is longer than the ghost cutoff ({:.6g}), so a bond between "
+         "two ranks would lose its partner; LIGGGHTS does not extend the cutoff for bonds: add 'communicate single "
+         "vel yes cutoff {:.6g}' (1.5 times the longest bond)", STYLE, longest, cut, 1.5 * longest);
+}
+
 void BondIceBeam::check_time_step()
 {
   const double dtc = critical_timestep();
@@ -344,6 +362,7 @@ void BondIceBeam::compute(int eflag, int vflag)
   // (which skips type <= 0) can rebuild the list
   if (break_flag) icedem_liggghts::use_partial_bond_list(neighbor);
   if (neighbor->ago == 0 || neighbor->lastcall != slot_lastcall || neighbor->nbondlist != nslot) map_slots();
+  if (update->setupflag) check_ghost_cutoff();
   if (dtcheck_flag && update->whichflag == 1 && update->dt != dt_checked) check_time_step();
   double **v = atom->v, **omega = atom->omega;
   if (velocities && update->setupflag) velocities->setup_velocities(v, omega);

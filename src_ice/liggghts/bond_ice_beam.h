@@ -70,6 +70,7 @@ class BondIceBeam : public Bond, public IceBreakSource, public IceBeamSlot {
   void allocate();
   void check_orientation_integration();
   void check_time_step();
+  void check_ghost_cutoff();
   void use_partial_bond_list();
   void map_slots();
   void set_reference(int n);

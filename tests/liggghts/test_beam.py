@@ -58,7 +58,8 @@ def chain(engine, workdir, n, body, style="break no", coeff="1e12 1e12 0.1", dim
         fmt = "dump_modify d sort id format float %.15g"
     else:
         head = (("atom_style hybrid sphere molecular\natom_modify map array sort 0 0.0\n" if not restart else "")
-                + f"communicate single vel yes\n{source}\n")
+                # LIGGGHTS sizes the ghost shell by the neighbour cutoff alone: 1.5 bond lengths
+                + f"communicate single vel yes cutoff 1.5\n{source}\n")
         integrate = "fix integrate mobile nve/sphere\nfix orient all ice/orient\n"
         fmt = 'dump_modify d sort id format "%d' + " %.15g" * (len(COLUMNS) + 4) + '"'
     setup = "" if restart else f"""units si
@@ -136,10 +137,11 @@ def test_restart_continues_the_swing_on_two_ranks(tmp_path):
     assert diff < 1e-12
 
 
+# the load as a function of the step: LIGGGHTS's restart files do not hold the simulation time
 PULL = """compute dtc all ice/timestep
 compute bl all ice/beam/local
 fix br all ice/beam/breaks
-variable F equal {rate}*time
+variable F equal {rate_per_step}*step
 fix pull tip addforce v_F 0 0
 variable x5 equal x[5]
 variable vx5 equal vx[5]
@@ -156,7 +158,8 @@ run {steps}
 
 
 def test_chain_pulled_to_breaking_matches_lammps_and_the_tensile_strength(tmp_path):
-    """A 5-particle chain, base clamped, tip pulled along the chain by F = rate t: the first bond
+    """A 5-particle chain, base clamped, tip pulled along the chain by F = rate t (given per step): the
+    first bond
     breaks when F reaches sigma_t A (2D default section, A = 1 m^2), within 1 %, at the same step
     as in LAMMPS, with the same trajectory up to and after it; compute ice/timestep and compute
     ice/beam/local give LAMMPS's values.
@@ -168,7 +171,7 @@ def test_chain_pulled_to_breaking_matches_lammps_and_the_tensile_strength(tmp_pa
     F_break = sigma_t * A_2D
     rate = 1.25 * F_break / (steps * dt)
     # the ramp reaches F_break at 0.8 steps; the run stops soon after, while the broken-off tip is near
-    ours, a_dump, b_dump = both(tmp_path, 5, PULL.format(rate=rate, dt=dt, steps=int(0.84 * steps)), style="break yes",
+    ours, a_dump, b_dump = both(tmp_path, 5, PULL.format(rate_per_step=rate * dt, dt=dt, steps=int(0.84 * steps)), style="break yes",
                                 coeff=f"{sigma_t} 1e12 1.0")
     a = thermo_table(ours.workdir / "log.liggghts")
     b = thermo_table(tmp_path / "lammps" / "log.lammps")
@@ -228,6 +231,8 @@ ERRORS = [
     ("simd", {"style": "break no simd yes"}, ["'simd yes' is not available in LIGGGHTS"]),
     ("newton", {"newton": "newton on on"}, ["with 'break yes' requires newton_bond off"]),
     ("coeff", {"coeff": "-1 1e12 0.1"}, ["Bond style ice/beam: tensile strength sigma_t must be > 0, got -1"]),
+    ("ghost_cutoff", {"cutoff": "communicate single vel yes"},
+     ["the longest bond (1) is longer than the ghost cutoff (0.3)", "communicate single vel yes cutoff 1.5"]),
 ]
 
 
@@ -240,6 +245,36 @@ def test_bad_bond_setups_are_refused(tmp_path, name, edit, words):
         text = text.replace("fix integrate mobile nve/sphere\nfix orient all ice/orient\n", edit["integrate"])
     if "newton" in edit:
         text = text.replace("newton on off", edit["newton"])
-    result = run(None, tmp_path, text=text, expect_fail=True)
+    if "cutoff" in edit:
+        text = text.replace("communicate single vel yes cutoff 1.5", edit["cutoff"])
+    result = run(None, tmp_path, text=text, expect_fail=True, nprocs=2 if "cutoff" in edit else 1)
     for w in words:
         assert w in result.error(), (w, result.error())
+
+
+def test_broken_bonds_stay_broken_through_a_restart(tmp_path):
+    """The pulled chain of the test above, split by write_restart/read_restart after its first
+    break (42000 steps): the broken bond comes back broken (type 0, skipped by the bond list),
+    fix ice/beam/breaks counts it again, and the next 3000 steps (on 2 ranks) give the thermo rows
+    of the uninterrupted run."""
+    sigma_t, steps, dt = 1.0e6, 50000, 3.0e-5
+    rate = 1.25 * sigma_t * A_2D / (steps * dt)
+    kw = dict(style="break yes", coeff=f"{sigma_t} 1e12 1.0")
+    whole = run(None, tmp_path / "whole", nprocs=2,
+                text=chain("liggghts", tmp_path / "whole", 5, PULL.format(rate_per_step=rate * dt, dt=dt, steps=45000), **kw))
+    split = tmp_path / "split"
+    run(None, split, nprocs=2, text=chain("liggghts", split, 5, PULL.format(rate_per_step=rate * dt, dt=dt, steps=42000)
+                                         + "write_restart chain.restart\n", **kw))
+    resumed = run(None, split, nprocs=2, text=chain("liggghts", split, 5, PULL.format(rate_per_step=rate * dt, dt=dt, steps=3000),
+                                                   restart="chain.restart", **kw))
+    a = thermo_table(whole.workdir / "log.liggghts")
+    b = thermo_table(split / "log.liggghts")
+    assert b[0, 0] == 42000 and b[-1, 0] == 45000 and b[0, 2] >= 1    # broken bonds counted at the start
+    rows = a[np.isin(a[:, 0], b[:, 0])]
+    assert rows.shape == b.shape
+    # column 3 (breaks recorded since the fix was defined) restarts from 0 with the new fix
+    cols = [0, 1, 2, 4, 5]
+    diff = np.max(np.abs(rows[:, cols] - b[:, cols]) / np.maximum(np.abs(rows[:, cols]), 1.0))
+    print(f"broken chain, restart split vs uninterrupted: largest relative difference {diff:.1e}")
+    assert diff < 1e-12
+    assert "Resetting per-atom state of Fix ICE_BEAM_STATE" in resumed.log

@@ -43,7 +43,9 @@ def sheet_deck(engine, data, s, ic, F, omega0, periods):
         integrate = "fix integrate all nve/bpm/sphere"
         fmt = "dump_modify d sort id format float %.15g"
     else:
-        style = "atom_style hybrid sphere molecular\natom_modify map array sort 0 0.0\ncommunicate single vel yes"
+        # LIGGGHTS sizes the ghost shell by the neighbour cutoff alone: 1.5 bond lengths
+        style = ("atom_style hybrid sphere molecular\natom_modify map array sort 0 0.0\n"
+                 "communicate single vel yes cutoff 1.5")
         integrate = "fix integrate all nve/sphere\nfix orient all ice/orient"
         fmt = 'dump_modify d sort id format "%d %.15g %.15g %.15g %.15g %.15g %.15g"'
     return f"""units si
