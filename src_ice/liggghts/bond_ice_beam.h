@@ -42,6 +42,8 @@ class BondIceBeam : public Bond, public IceBreakSource, public IceBeamSlot {
   double critical_timestep();            // smallest 2/omega over the bonded lattice (collective)
   int local_state(int n, double *out);   // bondlist entry n -> tag1 tag2 ratio N M V T (0: not counted)
   static constexpr int NLOCAL_OUT = 7;
+  static constexpr const char *STYLE = "Bond style ice/beam";
+  static constexpr double NO_BONDS_DT = 1.0e300;    // critical step reported when no bond is intact
   int nbroken_local();                   // broken bonds owned by this rank, counted once
 
  private:

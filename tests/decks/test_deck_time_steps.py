@@ -14,6 +14,7 @@ import re
 import pytest
 
 from icedem import deck, env
+from icedem import floe_scale_field as fsf
 from icedem.accuracy import recommend
 
 MODES = ("bonds", "contacts", "heave")
@@ -25,6 +26,12 @@ run 0
 print "ICEDEM-DT $(dt:%.17g) $(c_icedem_dtall[1]:%.17g) $(c_icedem_dtall[2]:%.17g) $(c_icedem_dtall[3]:%.17g)"
 quit
 """
+
+
+def prepare(name: str, workdir):
+    """What a deck reads that its driver makes: floe_scale_2d's field (its default spec, seed 1)."""
+    if name == "floe_scale_2d":
+        fsf.write_data(fsf.make_field(fsf.FieldSpec()), workdir / "field.data")
 
 
 def probed(name: str) -> str:
@@ -50,6 +57,7 @@ def test_every_deck_has_a_recommendation():
 
 @pytest.mark.parametrize("name", sorted(recommend.DECKS))
 def test_default_step_is_within_the_recommended_factor(tmp_path, factors, name):
+    prepare(name, tmp_path)
     log = deck.run(name, tmp_path, text=probed(name), timeout=300).log
     found = re.findall(r"^ICEDEM-DT (\S+) (\S+) (\S+) (\S+)$", log, flags=re.M)
     assert found, log[-2000:]
