@@ -2,15 +2,16 @@
 changes, on one real scene (the 3D ridge at its tiny size).
 
     python -m icedem.accuracy.features                 (docs/accuracy/features.md, ~10 runs)
-    python -m icedem.accuracy.features --delta-stop 0.4   (a shorter push)
+    python -m icedem.accuracy.features --delta-stop 1.6   (a shorter push)
 
 The full model is the deck with every optional term on: its own (breaking, bond and contact
 damping, friction, rolling resistance, the plastic limit, form drag, buoyancy of the true column
 shape) and the ones it leaves off (Timoshenko shear flexibility, skin and rotational drag).
 Each variant leaves one term out. For each: the wall time against the full model's, and the
 change of the scene's headline outputs (mean and largest F/L, broken bonds, keel depth). The
-ridge is chaotic once ice breaks, so the full model is also run at a second seed (another
-realisation of its uneven edge and jitter): a change smaller than that one is not resolved.
+ridge is chaotic once ice breaks, so the full model is also run at three more seeds (other
+realisations of its uneven edge and jitter): a change within twice their standard deviation is
+not resolved.
 """
 
 from __future__ import annotations
@@ -30,7 +31,8 @@ from icedem import deck, env
 DECK = "ridge_3d"
 #: the tiny scene of icedem.ridge: a 4 m ridge, a 14 m sheet (8 m of it simulated at a time)
 SCENE = dict(L=4.0, sheet_len=14.0, active_len=8.0, delta=3.2, thermo_every=1000)
-SECOND_SEED = 7
+OTHER_SEEDS = (7, 11, 13)
+FULL = "full model"
 
 
 @dataclass
@@ -65,15 +67,19 @@ TERMS = [
          full_edits=[(DRAG_FIX, r"\1 skin 0.003 rotational 0.1\2")]),
     Term("form drag", "Cd = 0 (no water drag; skin and rotational drag are left on)",
          variables={"Cd": 0.0}),
-    Term("buoyancy shape", "spheres' buoyancy instead of the true column's",
+    Term("buoyancy shape", "spheres' buoyancy instead of the true column's: a sphere of diameter "
+         "a displaces (pi/6) a^3 rho_w = 453 kg, less than a sheet particle's column mass "
+         "rho_i h (sqrt(3)/2) a^2 = 683 kg, so it cannot float the sheet",
          edits=[(FLOAT_FIX, r"\1 shape sphere"), (DRAG_SHAPE, r"\1")]),
 ]
 
 
 def _apply(text: str, edits: list, term: str) -> str:
+    """Each edit on every line it matches (the deck may set a style twice: before its bonds are
+    made and for the run)."""
     for pattern, repl in edits:
-        text, n = re.subn(pattern, repl, text, count=1, flags=re.M)
-        if n != 1:
+        text, n = re.subn(pattern, repl, text, flags=re.M)
+        if n == 0:
             raise ValueError(f"features: the deck {DECK} has no line for '{term}' ({pattern})")
     return text
 
@@ -105,57 +111,84 @@ def headline(record: Path, delta_from: float) -> dict:
 
 def run_variant(name: str, text: str, variables: dict, workdir: Path, delta_stop: float) -> dict:
     settings = {**SCENE, "delta_stop": delta_stop, **variables, "outdir": "."}
-    result = deck.run(DECK, workdir, settings, text=text, nice=5)
+    result = deck.run(DECK, workdir, settings, text=text, nice=5, check=False)
+    if result.failed:
+        error = re.findall(r"^ERROR.*$", result.log, flags=re.M)
+        out = {"failed": error[-1] if error else f"exit code {result.returncode}",
+               "wall (s)": result.wall_s}
+        print(f"features: {name}: the run fails: {out['failed']}", flush=True)
+        return out
     out = headline(workdir / "ridge_force.txt", delta_stop / 2)
     out["wall (s)"] = result.wall_s
     print(f"features: {name}: {out}", flush=True)
     return out
 
 
+def seed_row(seed: int) -> str:
+    return f"{FULL}, seed {seed}"
+
+
 def study(workdir: Path, delta_stop: float) -> dict:
-    rows = {"full model": run_variant("full model", full_text(), {}, workdir / "full", delta_stop),
-            f"full model, seed {SECOND_SEED}": run_variant(
-                "second seed", full_text(), {"seed": SECOND_SEED}, workdir / "seed", delta_stop)}
+    rows = {FULL: run_variant(FULL, full_text(), {}, workdir / "full", delta_stop)}
+    for seed in OTHER_SEEDS:
+        rows[seed_row(seed)] = run_variant(seed_row(seed), full_text(), {"seed": seed},
+                                           workdir / f"seed{seed}", delta_stop)
     for term in TERMS:
         rows[term.name] = run_variant(term.name, variant_text(term), term.variables,
                                       workdir / re.sub(r"\W+", "_", term.name), delta_stop)
     return rows
 
 
+def spread(rows: dict, key: str) -> float:
+    """The standard deviation of an output over the full model's realisations."""
+    return float(np.std([rows[FULL][key]] + [rows[seed_row(s)][key] for s in OTHER_SEEDS], ddof=1))
+
+
 def markdown(rows: dict, command: str, delta_stop: float) -> str:
-    full = rows["full model"]
+    full = rows[FULL]
     keys = [k for k in full if k != "wall (s)"]
+    walls = [full["wall (s)"]] + [rows[seed_row(s)]["wall (s)"] for s in OTHER_SEEDS]
+    wall_spread = float(np.std(walls, ddof=1) / np.mean(walls))
+    sigma = {k: spread(rows, k) for k in keys}
     lines = ["# What a scene leaves out", "",
              f"Written by `{command}`: {DECK} at its tiny size ({SCENE['L']:g} m ridge, "
              f"{SCENE['sheet_len']:g} m sheet), pushed {delta_stop:g} m; means over the second "
              "half of the push. Each row leaves one term out of the full model "
-             "(icedem.accuracy.features); 'time' is its wall time over the full model's, the "
-             "other columns the change of each output against the full model. The second row "
-             "is the full model at another seed: changes of that size are the scene's "
-             "realisation-to-realisation spread, not the term's effect.", "",
+             "(icedem.accuracy.features); 'time' is its wall time over the full model's at the "
+             "same seed, the other columns the change of each output against that run. The full model at {len(OTHER_SEEDS)} more seeds gives the "
+             "scene's realisation-to-realisation standard deviation σ (its row); a change "
+             "marked **bold** exceeds 2σ, the others are within the spread of realisations and "
+             "not resolved at this size. The full model's wall time itself varies by "
+             f"{wall_spread:.0%} (σ/mean) between seeds, as the rubble differs: time ratios "
+             f"within 1 ± {2 * wall_spread:.2f} do not resolve a cost.", "",
              "| left out | what | time / full | " + " | ".join(f"Δ {k}" for k in keys) + " |",
              "|---|---|---|" + "---|" * len(keys),
-             f"| (none: full model) | – | 1 ({full['wall (s)']:.0f} s) | " +
-             " | ".join(f"{full[k]:.3g}" for k in keys) + " |"]
-    what = {t.name: t.what for t in TERMS}
-    for name, row in rows.items():
-        if name == "full model":
+             f"| (none: {FULL}) | seed of the deck | 1 ({full['wall (s)']:.0f} s) | " +
+             " | ".join(f"{full[k]:.3g}" for k in keys) + " |",
+             f"| (σ over {1 + len(OTHER_SEEDS)} seeds) | seeds {', '.join(str(s) for s in OTHER_SEEDS)} "
+             f"and the deck's | σ/mean {wall_spread:.2f} | " + " | ".join(f"{sigma[k]:.3g}" for k in keys) + " |"]
+    for term in TERMS:
+        row = rows[term.name]
+        if "failed" in row:
+            lines.append(f"| {term.name} | {term.what} | – | the run fails: "
+                         f"{row['failed'][:160]} |" + " |" * (len(keys) - 1))
             continue
         cells = []
         for k in keys:
             change = row[k] - full[k]
-            rel = f" ({change / full[k]:+.0%})" if full[k] else ""
-            cells.append(f"{change:+.3g}{rel}")
-        lines.append(f"| {name} | {what.get(name, 'another realisation')} | "
-                     f"{row['wall (s)'] / full['wall (s)']:.2f} | " + " | ".join(cells) + " |")
+            text = f"{change:+.3g}" + (f" ({change / full[k]:+.0%})" if full[k] else "")
+            cells.append(f"**{text}**" if abs(change) > 2 * sigma[k] else text)
+        lines.append(f"| {term.name} | {term.what} | {row['wall (s)'] / full['wall (s)']:.2f} | " +
+                     " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"
 
 
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(prog="python -m icedem.accuracy.features", description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--delta-stop", type=float, default=1.6,
-                        help="ice pushed (m) before each run stops (default 1.6)")
+    parser.add_argument("--delta-stop", type=float, default=3.2,
+                        help="ice pushed (m) before each run stops (default 3.2, the tiny "
+                             "scene's whole push)")
     parser.add_argument("--out", type=Path, default=env.ROOT / "docs" / "accuracy",
                         help="where features.md and features.json go (default docs/accuracy)")
     parser.add_argument("--work", type=Path, default=env.ROOT / "build" / "accuracy-features",

@@ -48,7 +48,9 @@ DECKS = {
     "two_floe_2d": DeckAdvice(
         ("bonds", "contacts", "heave"), 0.3, 0.05,
         "its peak force is quoted to 5 % between resolutions and steps",
-        "4, 6, 8 particles through the thickness (input_decks/two_floe_2d/README.md's study)",
+        "6 rows through the thickness for the force at first failure (within 2.9 % of 8 rows; "
+        "4 rows: 12 %); the peak force is not converged at any affordable resolution "
+        "(input_decks/two_floe_2d/README.md, error against run time)",
         "bonds 0.1, contacts 0.3: numerical, to damp lattice ringing without changing the "
         "quasi-static push"),
     "ridge_3d": DeckAdvice(
@@ -130,5 +132,8 @@ def markdown(results: list, workdir: Path) -> list:
             return f"none meets it ({case})" if value is None else f"{value:.2g} ({case})"
         lines.append(f"| {name} | {advice.target * 100:g} % | {cell('bonds')} | {cell('contacts')} | "
                      f"{cell('heave')} | {advice.why} | {advice.resolution} | {advice.damping} |")
-    lines.append("")
+    lines += ["", "What each optional term of the model costs on a real scene, and what leaving it "
+              "out changes beside the spread of realisations: [accuracy/features.md]"
+              "(accuracy/features.md) (`python -m icedem.accuracy.features`, the ridge at its "
+              "tiny size).", ""]
     return lines
