@@ -135,5 +135,11 @@ def markdown(results: list, workdir: Path) -> list:
     lines += ["", "What each optional term of the model costs on a real scene, and what leaving it "
               "out changes beside the spread of realisations: [accuracy/features.md]"
               "(accuracy/features.md) (`python -m icedem.accuracy.features`, the ridge at its "
-              "tiny size).", ""]
+              "tiny size).", "",
+              "The main scenes' error against run time: the two-floe run's peak force, force at "
+              "first failure and force-displacement curve at dt, dt/2, dt/4 and 4, 6, 8 rows "
+              "(h = 1.5 m) in [input_decks/two_floe_2d/README.md](../input_decks/two_floe_2d/README.md) "
+              "(error against run time; its study's accuracy.csv). The 3D ridge's distributions "
+              "over realisations at dt and dt/2 are not measured yet (its full study has not "
+              "run: input_decks/ridge_3d/results/README.md).", ""]
     return lines
