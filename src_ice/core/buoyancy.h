@@ -143,6 +143,44 @@ inline double column_wetted_surface(int dimension, double footprint, double heig
   return dimension == 3 ? footprint + 4.0 * std::sqrt(footprint) * d : footprint + 2.0 * d;
 }
 
+// ---- one particle in the water: what the buoyancy fixes of every engine apply ----
+
+// The water's share of one particle: its submerged measure (volume in 3D, area per unit depth in
+// 2D), its full measure, and its buoyancy potential U / (rho_w g); the force is rho_w g submerged.
+struct Floatation {
+  bool wet = false;    // some of it is below the water line
+  double submerged = 0.0, full = 0.0, potential = 0.0;
+};
+
+// A sphere (3D) or disc (2D) of radius r centred at height centre, water line at level: the cap or
+// segment below the line and the potential of the unclamped immersion level - centre + r.
+inline Floatation sphere_floatation(int dimension, double r, double centre, double level)
+{
+  Floatation out;
+  const double immersion = level - centre + r;
+  if (immersion <= 0.0) return out;
+  out.wet = true;
+  out.submerged = submerged_measure(dimension, r, std::min(immersion, 2.0 * r));
+  out.full = full_measure(dimension, r);
+  out.potential = buoyancy_potential(dimension, r, immersion);
+  return out;
+}
+
+// A column of mass m, ice density rho_i and height H centred at height centre: its prism below the
+// water line (footprint from the mass) and the potential of the unclamped immersion level - centre + H/2.
+inline Floatation column_floatation(double mass, double rho_i, double height, double centre, double level)
+{
+  Floatation out;
+  const double immersion = level - centre + 0.5 * height;
+  if (immersion <= 0.0) return out;
+  const double footprint = column_footprint(mass, rho_i, height);
+  out.wet = true;
+  out.submerged = column_submerged_measure(footprint, height, immersion);
+  out.full = footprint * height;
+  out.potential = column_buoyancy_potential(footprint, height, immersion);
+  return out;
+}
+
 }    // namespace icedem
 
 #endif

@@ -227,30 +227,16 @@ template <bool COLUMN> void FixIceBuoyancy::apply_force()
   for (int i = 0; i < nlocal; i++) {
     fraction[i] = 0.0;
     if (!(mask[i] & groupbit)) continue;
-    double vsub, potential, full;
-    if constexpr (COLUMN) {
-      if (rmass[i] <= 0.0) continue;
-      const double immersion = surface - x[i][axis] + 0.5 * height;
-      if (immersion <= 0.0) continue;
-      const double footprint = icedem::column_footprint(rmass[i], rho_ice, height);
-      vsub = icedem::column_submerged_measure(footprint, height, immersion);
-      full = footprint * height;
-      potential = icedem::column_buoyancy_potential(footprint, height, immersion);
-    } else {
-      if (radius[i] <= 0.0) continue;
-      const double r = radius[i];
-      const double immersion = surface - x[i][axis] + r;
-      if (immersion <= 0.0) continue;
-      vsub = icedem::submerged_measure(dimension, r, std::min(immersion, 2.0 * r));
-      full = icedem::full_measure(dimension, r);
-      potential = icedem::buoyancy_potential(dimension, r, immersion);
-    }
-    const double force = weight * vsub;
+    if ((COLUMN ? rmass[i] : radius[i]) <= 0.0) continue;
+    const icedem::Floatation w = COLUMN ? icedem::column_floatation(rmass[i], rho_ice, height, x[i][axis], surface)
+                                        : icedem::sphere_floatation(dimension, radius[i], x[i][axis], surface);
+    if (!w.wet) continue;
+    const double force = weight * w.submerged;
     f[i][axis] += force;
-    fraction[i] = vsub / full;
-    sums[0] += weight * potential;
+    fraction[i] = w.submerged / w.full;
+    sums[0] += weight * w.potential;
     sums[1] += force;
-    sums[2] += vsub;
+    sums[2] += w.submerged;
     sums[3] += 1.0;
   }
   reduced = false;

@@ -180,3 +180,37 @@ TEST(BuoyancyColumn, WettedSurface)
   EXPECT_DOUBLE_EQ(column_wetted_surface(3, A, H, 9.0), 4.0 + 4 * 2 * 1.0);    // clamped to H
   EXPECT_DOUBLE_EQ(column_wetted_surface(2, A, H, 0.5), 4.0 + 2 * 0.5);        // 2D: bottom width + two sides
 }
+
+TEST(Floatation, SphereHalfSubmergedAndDry)
+{
+  // centre on the water line: half the sphere (3D) or disc (2D) is under water; above it by more than r: dry
+  const double r = 0.7;
+  const Floatation half3 = sphere_floatation(3, r, 2.0, 2.0);
+  EXPECT_TRUE(half3.wet);
+  EXPECT_NEAR(half3.submerged, 0.5 * 4.0 / 3.0 * M_PI * r * r * r, kTight);
+  EXPECT_NEAR(half3.full, 4.0 / 3.0 * M_PI * r * r * r, kTight);
+  // potential: W(r) = pi (r^4/3 - r^4/12) = pi r^4 / 4 of the cap integral
+  EXPECT_NEAR(half3.potential, M_PI * std::pow(r, 4) / 4.0, kTight);
+  const Floatation half2 = sphere_floatation(2, r, 0.0, 0.0);
+  EXPECT_NEAR(half2.submerged, 0.5 * M_PI * r * r, kTight);
+  const Floatation dry = sphere_floatation(3, r, 2.0 + r + 1e-9, 2.0);
+  EXPECT_FALSE(dry.wet);
+  EXPECT_EQ(dry.submerged, 0.0);
+  // deep under: the whole measure, and a potential that keeps rising linearly with depth (F = -dU/dz)
+  const Floatation deep = sphere_floatation(3, r, -10.0, 0.0), deeper = sphere_floatation(3, r, -11.0, 0.0);
+  EXPECT_NEAR(deep.submerged, deep.full, kTight);
+  EXPECT_NEAR(deeper.potential - deep.potential, deep.full, 1e-9);
+}
+
+TEST(Floatation, ColumnAtItsDraftCarriesItsWeight)
+{
+  // a column at its floating draft d = H rho_i / rho_w: rho_w V_sub = m, the footprint from the mass
+  const double rho_i = 917.0, rho_w = 1025.0, H = 1.2, m = 2500.0;
+  const double d = H * rho_i / rho_w;
+  const Floatation w = column_floatation(m, rho_i, H, 0.5 * H - d, 0.0);
+  EXPECT_TRUE(w.wet);
+  EXPECT_NEAR(rho_w * w.submerged, m, 1e-9);
+  EXPECT_NEAR(w.full, m / rho_i, 1e-12);
+  EXPECT_NEAR(w.potential, 0.5 * (m / (rho_i * H)) * d * d, 1e-12);
+  EXPECT_FALSE(column_floatation(m, rho_i, H, 0.5 * H + 1e-9, 0.0).wet);
+}
