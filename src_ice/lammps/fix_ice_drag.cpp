@@ -21,6 +21,7 @@
 
 #include "core/buoyancy.h"
 #include "core/drag.h"
+#include "core/drag_particle.h"
 
 #include <algorithm>
 #include <cmath>
@@ -207,86 +208,6 @@ void FixIceDrag::post_force(int /*vflag*/)
   (this->*apply)(false);
 }
 
-namespace {
-// a particle as the drag sees it: its immersion depth h and vertical extent, and the areas the drag
-// law exposes (a sphere of radius r, or a column of height H and footprint A = m/(rho_i H))
-template <bool COLUMN> struct Wetted {
-  int dimension;
-  double r, height, footprint, h, extent;
-  double area(double depth, double ch, double cv) const
-  {
-    return COLUMN ? icedem::column_projected_area(dimension, footprint, height, depth, ch, cv)
-                  : icedem::projected_area(dimension, r, depth, ch, cv);
-  }
-  double surface() const
-  {
-    return COLUMN ? icedem::column_wetted_surface(dimension, footprint, height, h)
-                  : icedem::wetted_surface(dimension, r, h);
-  }
-};
-
-// the linear drag rates of one particle, per component: g = sum of gamma, s = sum of gamma u_ref
-struct Rates {
-  double g[3] = {0.0, 0.0, 0.0}, s[3] = {0.0, 0.0, 0.0};
-  void add(int k, double gamma, double uref)
-  {
-    g[k] += gamma;
-    s[k] += gamma * uref;
-  }
-};
-
-// form drag gamma = 0.5 rho Cd A(direction) |du|, frozen at v_n-1/2, toward the reference velocity uref
-template <bool COLUMN>
-void add_form(Rates &rt, const Wetted<COLUMN> &w, const double *vi, int ncomp, int axis, const double *uref,
-              double rho, double coeff, double depth)
-{
-  double du[3] = {0.0, 0.0, 0.0}, n2 = 0.0;
-  for (int k = 0; k < ncomp; k++) {
-    du[k] = uref[k] - vi[k];
-    n2 += du[k] * du[k];
-  }
-  if (n2 <= 0.0) return;
-  const double n = std::sqrt(n2);
-  const double cv = du[axis] / n;
-  const double ch = std::sqrt(std::max(0.0, 1.0 - cv * cv));
-  const double gamma = icedem::quadratic_coefficient(rho, coeff, w.area(depth, ch, cv)) * n;
-  for (int k = 0; k < ncomp; k++) rt.add(k, gamma, uref[k]);
-}
-
-// skin drag tau = rho_w Ch |du_h| du_h on the wetted surface, parallel to the water surface
-template <bool COLUMN>
-void add_skin(Rates &rt, const Wetted<COLUMN> &w, const double *vi, int ncomp, int axis, const double *u,
-              double rho, double ch)
-{
-  double n2 = 0.0;
-  for (int k = 0; k < ncomp; k++)
-    if (k != axis) n2 += (u[k] - vi[k]) * (u[k] - vi[k]);
-  const double gamma = icedem::skin_drag_rate(rho, ch, w.surface(), std::sqrt(n2));
-  for (int k = 0; k < ncomp; k++)
-    if (k != axis) rt.add(k, gamma, u[k]);
-}
-
-// torque T = -0.5 rho_w Cr S_wet L^3 |omega| omega, lever arm L = r (sphere) or half the column's
-// width; implicit with the integrator's inertia 2/5 m r^2. Adds it to tq and returns it in tdrag.
-template <bool COLUMN>
-void rotational_drag(const Wetted<COLUMN> &w, double rho, double cr, double m, double dt_ftm2v,
-                     const double *wi, double *tq, double *tdrag)
-{
-  const int k0 = w.dimension == 3 ? 0 : 2;
-  double w2 = 0.0;
-  for (int k = k0; k < 3; k++) w2 += wi[k] * wi[k];
-  const double lever = COLUMN ? icedem::column_lever_arm(w.dimension, w.footprint) : w.r;
-  const double gamma = icedem::rotational_drag_rate(rho, cr, w.surface(), lever, std::sqrt(w2));
-  const double dt_over_i = dt_ftm2v / (icedem::kSphereInertia * m * w.r * w.r);
-  if (gamma > 0.0)
-    for (int k = k0; k < 3; k++) {
-      const double td = icedem::implicit_drag(wi[k], tq[k], gamma, 0.0, dt_over_i);
-      tq[k] += td;
-      tdrag[k] = td;
-    }
-}
-}    // namespace
-
 template <bool COLUMN, bool AIR, bool SKIN, bool ROT>
 void FixIceDrag::apply_terms(bool setup)
 {
@@ -314,19 +235,15 @@ void FixIceDrag::apply_terms(bool setup)
       }
     }
     const double r = radius[i], m = rmass[i];
-    Wetted<COLUMN> w{dimension, r, p.height, 0.0, 0.0, 0.0};
-    w.extent = COLUMN ? p.height : 2.0 * r;
-    w.footprint = COLUMN ? icedem::column_footprint(m, p.rho_ice, p.height) : 0.0;
-    w.h = COLUMN ? icedem::column_submerged_depth(p.height, x[i][axis], p.level)
-                 : icedem::submerged_depth(r, x[i][axis], p.level);
+    const auto w = icedem::wetted_particle<COLUMN>(dimension, r, m, p.rho_ice, p.height, x[i][axis], p.level);
 
-    Rates rt;
+    icedem::DragRates rt;
     if (w.h > 0.0) {
-      if (p.cd > 0.0) add_form(rt, w, vi, ncomp, axis, p.u, p.rho, p.cd, w.h);
-      if (SKIN && p.ch > 0.0) add_skin(rt, w, vi, ncomp, axis, p.u, p.rho, p.ch);
+      if (p.cd > 0.0) icedem::add_form_drag(rt, w, vi, ncomp, axis, p.u, p.rho, p.cd, w.h);
+      if (SKIN && p.ch > 0.0) icedem::add_skin_drag(rt, w, vi, ncomp, axis, p.u, p.rho, p.ch);
     }
     if (AIR && w.h < w.extent && p.cd_a > 0.0 && p.rho_a > 0.0)
-      add_form(rt, w, vi, ncomp, axis, p.wind, p.rho_a, p.cd_a, w.extent - w.h);
+      icedem::add_form_drag(rt, w, vi, ncomp, axis, p.wind, p.rho_a, p.cd_a, w.extent - w.h);
 
     const double dt_over_m = dt_kick * ftm2v / m;
     double fdrag[3] = {0.0, 0.0, 0.0}, tdrag[3] = {0.0, 0.0, 0.0};
@@ -338,7 +255,7 @@ void FixIceDrag::apply_terms(bool setup)
       fdrag[k] = fd;
     }
     if (ROT && w.h > 0.0 && p.cr > 0.0 && r > 0.0)
-      rotational_drag(w, p.rho, p.cr, m, dt_kick * ftm2v, wi, torque[i], tdrag);
+      icedem::add_rotational_drag(w, p.rho, p.cr, m, dt_kick * ftm2v, wi, torque[i], tdrag);
     if (ledger) {    // the drag's force and torque on i (compute ice/energy)
       const icedem::Vec3 fv = icedem::from_array(fdrag), tv = icedem::from_array(tdrag);
       if (setup) ledger->add_setup_work(FixIceEnergy::WORK_DRAG, i, fv, tv);

@@ -15,6 +15,7 @@
 
 #include "core/buoyancy.h"
 #include "core/drag.h"
+#include "core/drag_particle.h"
 
 #include <algorithm>
 #include <cmath>
@@ -211,88 +212,41 @@ void FixIceDrag::apply_terms(bool setup)
         dt_kick = 0.5 * update->dt;
       }
     }
-    drag_one(i, p, vi, wi, dt_kick);
+    if (column)
+      drag_one<true>(i, p, vi, wi, dt_kick);
+    else
+      drag_one<false>(i, p, vi, wi, dt_kick);
   }
   reduced = false;
 }
 
+template <bool COLUMN>
 void FixIceDrag::drag_one(int i, const Params &p, const double *vi, const double *wi, double dt_kick)
 {
-  const bool column = shape.is_column();
   const int ncomp = dimension == 3 ? 3 : 2;    // in-plane velocity components
   const double r = atom->radius[i];
   const double m = atom->rmass[i];
-  const double z = atom->x[i][axis];
   double *f = atom->f[i];
-  // the particle's vertical extent, its immersion depth, and (columns) its footprint A = m/(rho_i H)
-  const double extent = column ? p.height : 2.0 * r;
-  const double footprint = column ? icedem::column_footprint(m, p.rho_ice, p.height) : 0.0;
-  const double h = column ? icedem::column_submerged_depth(p.height, z, p.level) : icedem::submerged_depth(r, z, p.level);
-  auto area = [&](double depth, double ch, double cv) {
-    return column ? icedem::column_projected_area(dimension, footprint, p.height, depth, ch, cv)
-                  : icedem::projected_area(dimension, r, depth, ch, cv);
-  };
-  auto wetted = [&]() {
-    return column ? icedem::column_wetted_surface(dimension, footprint, p.height, h)
-                  : icedem::wetted_surface(dimension, r, h);
-  };
-  double gsum[3] = {0.0, 0.0, 0.0}, ssum[3] = {0.0, 0.0, 0.0};
+  const auto w = icedem::wetted_particle<COLUMN>(dimension, r, m, p.rho_ice, p.height, atom->x[i][axis], p.level);
 
-  // form drag gamma = 0.5 rho Cd A(direction) |du|, frozen at v_n-1/2, toward the reference velocity uref
-  auto add_form = [&](const double *uref, double rho, double coeff, double depth) {
-    double du[3] = {0.0, 0.0, 0.0}, n2 = 0.0;
-    for (int k = 0; k < ncomp; k++) {
-      du[k] = uref[k] - vi[k];
-      n2 += du[k] * du[k];
-    }
-    if (n2 <= 0.0) return;
-    const double n = std::sqrt(n2);
-    const double cv = du[axis] / n;
-    const double ch = std::sqrt(std::max(0.0, 1.0 - cv * cv));
-    const double gamma = icedem::quadratic_coefficient(rho, coeff, area(depth, ch, cv)) * n;
-    for (int k = 0; k < ncomp; k++) {
-      gsum[k] += gamma;
-      ssum[k] += gamma * uref[k];
-    }
-  };
-
-  if (h > 0.0) {
-    if (p.cd > 0.0) add_form(p.u, p.rho, p.cd, h);
-    if (skin && p.ch > 0.0) {
-      // skin drag tau = rho_w Ch |du_h| du_h on the wetted surface, parallel to the water surface
-      double n2 = 0.0;
-      for (int k = 0; k < ncomp; k++)
-        if (k != axis) n2 += (p.u[k] - vi[k]) * (p.u[k] - vi[k]);
-      const double gamma = icedem::skin_drag_rate(p.rho, p.ch, wetted(), std::sqrt(n2));
-      for (int k = 0; k < ncomp; k++)
-        if (k != axis) {
-          gsum[k] += gamma;
-          ssum[k] += gamma * p.u[k];
-        }
-    }
+  icedem::DragRates rt;
+  if (w.h > 0.0) {
+    if (p.cd > 0.0) icedem::add_form_drag(rt, w, vi, ncomp, axis, p.u, p.rho, p.cd, w.h);
+    if (skin && p.ch > 0.0) icedem::add_skin_drag(rt, w, vi, ncomp, axis, p.u, p.rho, p.ch);
   }
-  if (air && h < extent && p.cd_a > 0.0 && p.rho_a > 0.0) add_form(p.wind, p.rho_a, p.cd_a, extent - h);
+  if (air && w.h < w.extent && p.cd_a > 0.0 && p.rho_a > 0.0)
+    icedem::add_form_drag(rt, w, vi, ncomp, axis, p.wind, p.rho_a, p.cd_a, w.extent - w.h);
 
   const double dt_over_m = dt_kick * force->ftm2v / m;
   for (int k = 0; k < ncomp; k++) {
-    if (gsum[k] == 0.0) continue;
-    const double fd = icedem::implicit_drag(vi[k], f[k], gsum[k], ssum[k], dt_over_m);
+    if (rt.g[k] == 0.0) continue;
+    const double fd = icedem::implicit_drag(vi[k], f[k], rt.g[k], rt.s[k], dt_over_m);
     f[k] += fd;
     total[k] += fd;
   }
-
-  if (rotational && h > 0.0 && p.cr > 0.0 && r > 0.0) {
-    // torque T = -0.5 rho_w Cr S_wet L^3 |omega| omega, lever arm L = r (sphere) or half the column's width;
-    // implicit with the integrator's inertia 2/5 m r^2
-    double *torque = atom->torque[i];
-    const int k0 = dimension == 3 ? 0 : 2;
-    double w2 = 0.0;
-    for (int k = k0; k < 3; k++) w2 += wi[k] * wi[k];
-    const double lever = column ? icedem::column_lever_arm(dimension, footprint) : r;
-    const double gamma = icedem::rotational_drag_rate(p.rho, p.cr, wetted(), lever, std::sqrt(w2));
-    const double dt_over_i = dt_kick * force->ftm2v / (icedem::kSphereInertia * m * r * r);
-    if (gamma > 0.0)
-      for (int k = k0; k < 3; k++) torque[k] += icedem::implicit_drag(wi[k], torque[k], gamma, 0.0, dt_over_i);
+  if (rotational && w.h > 0.0 && p.cr > 0.0 && r > 0.0) {
+    double tdrag[3] = {0.0, 0.0, 0.0};
+    icedem::add_rotational_drag(w, p.rho, p.cr, m, dt_kick * force->ftm2v, wi, atom->torque[i], tdrag);
   }
 }
 

@@ -39,7 +39,7 @@ class FixIceDrag : public FixIceWater {
   Params evaluate() const;
   void apply_terms(bool setup);
   // the drag of atom i from the velocities vi (and spin wi) over a kick dt_kick
-  void drag_one(int i, const Params &p, const double *vi, const double *wi, double dt_kick);
+  template <bool COLUMN> void drag_one(int i, const Params &p, const double *vi, const double *wi, double dt_kick);
   void warn_forces_after();
   void check_shape_matches_buoyancy();
 

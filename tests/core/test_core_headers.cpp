@@ -9,6 +9,7 @@
 #include "core/contact.h"
 #include "core/floe_contact.h"
 #include "core/drag.h"
+#include "core/drag_particle.h"
 #include "core/floe.h"
 #include "core/orientation.h"
 #include "core/timestep.h"

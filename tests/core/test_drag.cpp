@@ -1,6 +1,7 @@
 // Core drag laws (src_ice/core/drag.h): projected areas and the implicit update.
 #include "reference.h"
 #include "core/drag.h"
+#include "core/drag_particle.h"
 
 #include <gtest/gtest.h>
 
@@ -159,4 +160,41 @@ TEST(DragColumn, LeverArm)
 {
   EXPECT_DOUBLE_EQ(column_lever_arm(3, 4.0), 1.0);
   EXPECT_DOUBLE_EQ(column_lever_arm(2, 4.0), 2.0);
+}
+
+TEST(DragParticle, FormSkinAndRotationalRatesOfASubmergedSphere)
+{
+  // a fully submerged sphere (r = 0.5 m, 3D, z vertical) in a current u = (0.3, 0, 0), at rest
+  const double r = 0.5, m = 400.0, rho = 1025.0;
+  const auto w = wetted_particle<false>(3, r, m, 0.0, 0.0, -5.0, 0.0);
+  EXPECT_DOUBLE_EQ(w.h, 2 * r);
+  const double vi[3] = {0.0, 0.0, 0.0}, u[3] = {0.3, 0.0, 0.0};
+  DragRates form;
+  add_form_drag(form, w, vi, 3, 2, u, rho, 1.0, w.h);
+  // gamma = 0.5 rho Cd (pi r^2) |du|, the same in every component; s = gamma u
+  const double gamma = 0.5 * rho * 1.0 * kPi * r * r * 0.3;
+  for (int k = 0; k < 3; k++) EXPECT_NEAR(form.g[k], gamma, 1e-9 * gamma);
+  EXPECT_NEAR(form.s[0], gamma * 0.3, 1e-9 * gamma);
+  EXPECT_EQ(form.s[1], 0.0);
+  // skin drag: rho Ch S |du_h| on the horizontal components only, S = 4 pi r^2 submerged
+  DragRates skin;
+  add_skin_drag(skin, w, vi, 3, 2, u, rho, 0.003);
+  EXPECT_NEAR(skin.g[0], rho * 0.003 * 4 * kPi * r * r * 0.3, 1e-9);
+  EXPECT_EQ(skin.g[2], 0.0);
+  // rotational drag: the implicit update of the spin against -0.5 rho Cr S r^3 |w| w, no other torque
+  const double wi[3] = {0.0, 0.0, 2.0};
+  double tq[3] = {0.0, 0.0, 0.0}, td[3] = {0.0, 0.0, 0.0};
+  const double dt = 0.01;
+  add_rotational_drag(w, rho, 0.1, m, dt, wi, tq, td);
+  const double c = rotational_drag_rate(rho, 0.1, 4 * kPi * r * r, r, 2.0);
+  EXPECT_NEAR(td[2], implicit_drag(2.0, 0.0, c, 0.0, dt / (kSphereInertia * m * r * r)), 1e-12);
+  EXPECT_EQ(tq[2], td[2]);
+  EXPECT_LT(td[2], 0.0);
+}
+
+TEST(DragParticle, ADryParticleFeelsNoWaterDrag)
+{
+  const auto w = wetted_particle<true>(3, 0.5, 900.0, 917.0, 1.0, 2.0, 0.0);    // column 1.5 m above the water
+  EXPECT_EQ(w.h, 0.0);
+  EXPECT_EQ(w.extent, 1.0);
 }
