@@ -2,7 +2,9 @@
    IceDEM: bond_style ice/beam, see bond_ice_beam.h and docs/bond_ice_beam.md.
 
    The physics is in core/beam.h. This file: settings, coefficients, init,
-   restart and data files. The per-bond slot state is in bond_ice_beam_slots.cpp,
+   restart and data files. The per-bond slot state is IceBeamSlotState
+   (ice_beam_slot_state.h, shared with the LIGGGHTS adapter), its engine side
+   in bond_ice_beam_slots.cpp,
    the force loop in bond_ice_beam_kernel.cpp, the checks of a run (frame
    integration, time step) in bond_ice_beam_checks.cpp.
 ------------------------------------------------------------------------- */
@@ -65,7 +67,6 @@ BondIceBeam::~BondIceBeam()
     memory->destroy(sec_a);
     memory->destroy(sec_b);
   }
-  memory->destroy(slot);
   memory->destroy(rotm);
   memory->destroy(inv_sigma_t);
   memory->destroy(inv_tau_s);
@@ -301,7 +302,7 @@ void BondIceBeam::init_style()
                "off only (each owner tallies its own atoms): use 'newton on off'");
   if (update->whichflag == 1) check_orientation_integration();
 
-  nslot = -1;    // remap the bond list at the first compute
+  slots.invalidate();    // remap the bond list at the first compute
   need_check = true;
   dt_checked = 0.0;
   refresh_constants = true;
@@ -425,19 +426,8 @@ double BondIceBeam::single(int type, double rsq, int i, int j, double &fforce)
   fforce = 0.0;
   if (type <= 0 || !store) return 0.0;
   const double r = std::sqrt(rsq);
-  const tagint *tag = atom->tag;
-  int owner = -1, m = -1;
-  if (i >= 0 && i < atom->nlocal) {
-    m = find_slot(i, tag[j], type);
-    owner = i;
-  }
-  if (m < 0 && j >= 0 && j < atom->nlocal) {
-    m = find_slot(j, tag[i], type);
-    owner = j;
-  }
-  if (m < 0) return 0.0;
-  const double *s = &store->values[owner][m * NV];
-  if (s[R0] == 0.0) return 0.0;
+  const double *s = IceBeamSlotState<tagint>::state_of(bonds(), i, j, type);
+  if (!s) return 0.0;
   const double du = r - s[R0];
   fforce = (r > 0.0) ? -s[KA] * du / r : 0.0;
   return 0.5 * s[KA] * du * du;
@@ -445,6 +435,6 @@ double BondIceBeam::single(int type, double rsq, int i, int j, double &fforce)
 
 double BondIceBeam::memory_usage()
 {
-  return Bond::memory_usage() + static_cast<double>(maxslot) * sizeof(int) +
+  return Bond::memory_usage() + slots.memory_bytes() +
       static_cast<double>(maxrot) * 9 * sizeof(double);
 }

@@ -15,6 +15,7 @@
 #include "bond.h"
 #include "ice_beam_breaks.h"
 #include "ice_beam_slot.h"
+#include "ice_beam_slot_state.h"
 
 #include <vector>
 
@@ -47,10 +48,7 @@ class BondIceBeam : public Bond, public IceBreakSource, public IceBeamSlot {
  protected:
   // per bond type
   double *E = nullptr, *nu = nullptr, *sigma_t = nullptr, *tau_s = nullptr, *zeta = nullptr;
-  // section of a bond type (an int per type, as restart files store it)
-  enum SectionKind { SECTION_MIN_RADIUS = 0, SECTION_CIRCLE = 1, SECTION_RECT = 2 };
-  int *section_kind = nullptr;    // SECTION_MIN_RADIUS: in 3D a circle of radius min(r_i, r_j), in
-                                  // 2D a rectangle 1 m deep and 2 min(r_i, r_j) high
+  int *section_kind = nullptr;    // IceBeamSlot::SectionKind per bond type
   // moment of inertia the bond assumes for damping and the critical step (keyword inertia)
   enum InertiaKind { INERTIA_DEFAULT = -1, INERTIA_SPHERE = 0, INERTIA_DISC = 1 };
   double *sec_a = nullptr, *sec_b = nullptr;
@@ -74,22 +72,15 @@ class BondIceBeam : public Bond, public IceBreakSource, public IceBeamSlot {
   double **vel = nullptr, **omg = nullptr;          // velocities the dashpots see this evaluation
   std::vector<IceBreakListener *> breaks;   // every fix ice/beam/breaks, told of each break
 
-  // bondlist entry -> slot in the owning atom's bond list
-  int *slot = nullptr;
+  IceBeamSlotState<tagint> slots;    // bond-list entry -> slot, the per-bond state (ice_beam_slot_state.h)
   double **rotm = nullptr;    // per-atom rotation matrices (3D), refreshed every step
   int maxrot = 0;
-  int maxslot = 0, nslot = -1;
-  bigint slot_lastcall = -1;
-  bigint nreset = 0;    // slots found holding another bond's state (reported once per run)
 
   void allocate();
   void check_orientation_integration();
   void check_time_step();
-  void map_slots();
-  void set_reference(int n);
-  void write_state(int n, const double *s);
-  void fill_constants(int type, int a, int b, double *s) const;
-  int find_slot(int i, tagint partner, int type) const;
+  IceBeamBonds<tagint> bonds() const;    // the slot state's view of atom, neighbor and the store
+  void map_slots();                       // (re)map the slots if the bond list changed
   void break_bond(int n, double ratio);
   template <int DIM3, int BREAK, int DAMP, int EVFLAG> void eval(int eflag);
   template <int DIM3, int BREAK, int DAMP, int EVFLAG> void eval_avx2(int eflag);

@@ -132,39 +132,9 @@ void BondIceBeam::check_time_step()
 double BondIceBeam::critical_timestep()
 {
   if (!store) error->all(FLERR, "Bond style ice/beam: critical time step needs a run or 'run 0' first");
-  if (neighbor->ago == 0 || neighbor->lastcall != slot_lastcall || neighbor->nbondlist != nslot)
-    map_slots();
-  const int nlocal = atom->nlocal;
-  const int nall = nlocal + atom->nghost;
-  double **w2 = nullptr;    // per atom: sum of omega^2 bounds, sum of damping rate bounds
-  memory->create(w2, nall > 0 ? nall : 1, 2, "bond:w2");
-  for (int k = 0; k < nall; k++) w2[k][0] = w2[k][1] = 0.0;
-  int **bl = neighbor->bondlist;
-  const double *rmass = atom->rmass, *radius = atom->radius;
-  const tagint *tag = atom->tag;
-  for (int n = 0; n < neighbor->nbondlist; n++) {
-    if (bl[n][2] <= 0) continue;
-    const int i = bl[n][0], j = bl[n][1];
-    const double *s = &store->values[i][slot[n] * NV];
-    if (s[R0] == 0.0) continue;
-    const int a = tag[i] < tag[j] ? i : j, b = (a == i) ? j : i;
-    const double Ia = dt_inertia_factor * rmass[a] * radius[a] * radius[a];
-    const double Ib = dt_inertia_factor * rmass[b] * radius[b] * radius[b];
-    const double lam = icedem::bond_omega2(stiffness_of(s), s[R0], rmass[a], rmass[b], Ia, Ib, !dim3);
-    const double gam = icedem::bond_damping_rate(damping_of(s), s[R0], rmass[a], rmass[b], Ia, Ib, !dim3);
-    w2[i][0] += lam;
-    w2[i][1] += gam;
-    if (j < nlocal) {
-      w2[j][0] += lam;
-      w2[j][1] += gam;
-    }
-  }
-  double mine[2] = {0.0, 0.0};
-  for (int k = 0; k < nlocal; k++) {
-    if (w2[k][0] > mine[0]) mine[0] = w2[k][0];
-    if (w2[k][1] > mine[1]) mine[1] = w2[k][1];
-  }
-  memory->destroy(w2);
+  map_slots();
+  double mine[2];
+  slots.step_bounds(bonds(), atom->nlocal + atom->nghost, dt_inertia_factor, dim3 != 0, mine);
   double all[2] = {0.0, 0.0};
   MPI_Allreduce(mine, all, 2, MPI_DOUBLE, MPI_MAX, world);
   return all[0] > 0.0 ? icedem::critical_step(all[0], all[1]) : NO_BONDS_DT;

@@ -35,14 +35,12 @@ void BondIceBeam::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
 
-  if (neighbor->ago == 0 || neighbor->lastcall != slot_lastcall || neighbor->nbondlist != nslot)
-    map_slots();
+  map_slots();
 
   if (need_check) {
     need_check = false;
-    bigint all_reset = 0;
+    bigint nreset = slots.take_resets(), all_reset = 0;
     MPI_Allreduce(&nreset, &all_reset, 1, MPI_LMP_BIGINT, MPI_SUM, world);
-    nreset = 0;
     if (all_reset > 0 && comm->me == 0)
       error->warning(FLERR,
                      "Bond style ice/beam: {} bond slots held the state of another bond (a bond list "
@@ -150,6 +148,7 @@ ICEDEM_HOT void BondIceBeam::eval_body(int eflag)
   double **x = atom->x, **v = vel, **omega = omg, **quat = atom->quat;
   double **f = atom->f, **torque = atom->torque;
   double **vals = store->values;
+  const int *slot = slots.slots();
   const int *kind = section_kind;
   double **orient = DIM3 ? frame_matrices() : quat;
 

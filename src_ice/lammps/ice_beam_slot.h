@@ -36,6 +36,9 @@ struct IceBeamSlot {
     TAG2 = 29,       //   (a bond list reordered by another command) is set up afresh
     NV = 30
   };
+  // section of a bond type (an int per type, as restart files store it). SECTION_MIN_RADIUS: in
+  // 3D a circle of radius min(r_i, r_j), in 2D a rectangle 1 m deep and 2 min(r_i, r_j) high
+  enum SectionKind { SECTION_MIN_RADIUS = 0, SECTION_CIRCLE = 1, SECTION_RECT = 2 };
 };
 
 }    // namespace LAMMPS_NS

@@ -63,7 +63,6 @@ BondIceBeam::~BondIceBeam()
     memory->destroy(sec_a);
     memory->destroy(sec_b);
   }
-  memory->destroy(slot);
   memory->destroy(rotm);
 }
 
@@ -245,7 +244,7 @@ void BondIceBeam::init_style()
   for (Fix *f : icedem_liggghts::fixes_of_style(modify, FixIceBeamBreaks::STYLE))
     breaks.push_back(dynamic_cast<FixIceBeamBreaks *>(f));
   if (update->whichflag == 1) check_orientation_integration();
-  nslot = -1;
+  slots.invalidate();
   dt_checked = 0.0;
   refresh_constants = true;
 }
@@ -259,8 +258,17 @@ void BondIceBeam::compute(int eflag, int vflag)
   // a bond broken here keeps its entry with type 0; once its atoms part, only the partial builder
   // (which skips type <= 0) can rebuild the list
   if (break_flag) icedem_liggghts::use_partial_bond_list(neighbor);
-  if (neighbor->ago == 0 || neighbor->lastcall != slot_lastcall || neighbor->nbondlist != nslot) map_slots();
-  if (update->setupflag) check_ghost_cutoff();
+  map_slots();
+  if (update->setupflag) {
+    check_ghost_cutoff();
+    // slots found holding another bond's state (a bond list reordered) were set up afresh
+    long long mine = slots.take_resets(), all = 0;
+    MPI_Allreduce(&mine, &all, 1, MPI_LONG_LONG, MPI_SUM, world);
+    if (all > 0 && comm->me == 0)
+      error->warning(FLERR, icedem_liggghts::format("{}: {} bond slots held the state of another bond (a bond "
+                                                    "list reordered); those bonds took a new reference state",
+                                                    STYLE, all).c_str());
+  }
   if (dtcheck_flag && update->whichflag == 1 && update->dt != dt_checked) check_time_step();
   double **v = atom->v, **omega = atom->omega;
   if (velocities && update->setupflag) velocities->setup_velocities(v, omega);
@@ -279,7 +287,8 @@ template <int DIM3, int BREAK, int DAMP> void BondIceBeam::eval(double **v, doub
   const int nb = neighbor->nbondlist, nlocal = atom->nlocal;
   const int *tag = atom->tag;
   double **x = atom->x, **f = atom->f, **torque = atom->torque, **quat = orient->quat();
-  double **frame = quat;
+  double **frame = quat, **vals = store->values;
+  const int *slot = slots.slots();
   if (DIM3) {
     // rotation matrix of every owned and ghost atom, once per step (an atom has several bonds)
     const int nall = nlocal + atom->nghost;
@@ -298,7 +307,7 @@ template <int DIM3, int BREAK, int DAMP> void BondIceBeam::eval(double **v, doub
     const int type = bl[n][2];
     if (type <= 0) continue;
     const int i = bl[n][0], j = bl[n][1];
-    const double *s = &store->values[i][slot[n] * NV];
+    const double *s = &vals[i][slot[n] * NV];
     const bool i_first = tag[i] < tag[j];
     const int a = i_first ? i : j, b = i_first ? j : i;
     const bool iso = !DIM3 || section_kind[type] != SECTION_RECT || sec_a[type] == sec_b[type];
@@ -424,12 +433,8 @@ double BondIceBeam::single(int type, double rsq, int i, int j, double &fforce)
 {
   fforce = 0.0;
   if (type <= 0 || !store) return 0.0;
-  int owner = -1, m = -1;
-  if (i >= 0 && i < atom->nlocal) m = find_slot(owner = i, atom->tag[j], type);
-  if (m < 0 && j >= 0 && j < atom->nlocal) m = find_slot(owner = j, atom->tag[i], type);
-  if (m < 0) return 0.0;
-  const double *s = &store->values[owner][m * NV];
-  if (s[R0] == 0.0) return 0.0;
+  const double *s = IceBeamSlotState<int>::state_of(bonds(), i, j, type);
+  if (!s) return 0.0;
   const double r = std::sqrt(rsq), du = r - s[R0];
   fforce = r > 0.0 ? -s[KA] * du / r : 0.0;
   return 0.5 * s[KA] * du * du;

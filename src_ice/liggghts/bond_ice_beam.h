@@ -19,6 +19,7 @@
 #include "bond.h"
 #include "lammps/ice_beam_breaks.h"
 #include "lammps/ice_beam_slot.h"
+#include "lammps/ice_beam_slot_state.h"
 
 #include <vector>
 
@@ -47,7 +48,6 @@ class BondIceBeam : public Bond, public IceBreakSource, public IceBeamSlot {
   int nbroken_local();                   // broken bonds owned by this rank, counted once
 
  private:
-  enum SectionKind { SECTION_MIN_RADIUS = 0, SECTION_CIRCLE = 1, SECTION_RECT = 2 };
   enum InertiaKind { INERTIA_DEFAULT = -1, INERTIA_SPHERE = 0, INERTIA_DISC = 1 };
   double *E = nullptr, *nu = nullptr, *sigma_t = nullptr, *tau_s = nullptr, *zeta = nullptr;
   double *sec_a = nullptr, *sec_b = nullptr;
@@ -64,21 +64,17 @@ class BondIceBeam : public Bond, public IceBreakSource, public IceBeamSlot {
   class FixIceOrient *orient = nullptr;
   class FixIceVelocities *velocities = nullptr;
   std::vector<IceBreakListener *> breaks;    // every fix ice/beam/breaks, told of each break
-  int *slot = nullptr;
+  IceBeamSlotState<int> slots;    // bond-list entry -> slot, the per-bond state (lammps/ice_beam_slot_state.h)
   double **rotm = nullptr;
-  int maxslot = 0, nslot = -1, maxrot = 0;
-  bigint slot_lastcall = -1;
+  int maxrot = 0;
 
   void allocate();
   void check_orientation_integration();
   void check_time_step();
   void check_ghost_cutoff();
   void use_partial_bond_list();
-  void map_slots();
-  void set_reference(int n);
-  void write_state(int n, const double *s);
-  void fill_constants(int type, int a, int b, double *s) const;
-  int find_slot(int i, int partner, int type) const;
+  IceBeamBonds<int> bonds() const;    // the slot state's view of atom, neighbor and the store
+  void map_slots();                    // (re)map the slots if the bond list changed
   void break_bond(int n, double ratio);
   void tally(int i, int j, int nlocal, double ebond, const double *fi, const double *del);
   template <int DIM3, int BREAK, int DAMP> void eval(double **v, double **omega);

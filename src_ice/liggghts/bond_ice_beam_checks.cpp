@@ -105,34 +105,9 @@ void BondIceBeam::check_time_step()
 double BondIceBeam::critical_timestep()
 {
   if (!store) fail(lmp, FLERR, "{}: critical time step needs a run or 'run 0' first", STYLE);
-  if (neighbor->ago == 0 || neighbor->lastcall != slot_lastcall || neighbor->nbondlist != nslot) map_slots();
-  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
-  std::vector<double> w2(2 * (nall > 0 ? nall : 1), 0.0);
-  int **bl = neighbor->bondlist;
-  const double *rmass = atom->rmass, *radius = atom->radius;
-  const int *tag = atom->tag;
-  for (int n = 0; n < neighbor->nbondlist; n++) {
-    if (bl[n][2] <= 0) continue;
-    const int i = bl[n][0], j = bl[n][1];
-    const double *s = &store->values[i][slot[n] * NV];
-    if (s[R0] == 0.0) continue;
-    const int a = tag[i] < tag[j] ? i : j, b = (a == i) ? j : i;
-    const double Ia = dt_inertia_factor * rmass[a] * radius[a] * radius[a];
-    const double Ib = dt_inertia_factor * rmass[b] * radius[b] * radius[b];
-    const double lam = icedem::bond_omega2(IceBeamKernel::stiffness_of(s), s[R0], rmass[a], rmass[b], Ia, Ib, !dim3);
-    const double gam =
-        icedem::bond_damping_rate(IceBeamKernel::damping_of(s), s[R0], rmass[a], rmass[b], Ia, Ib, !dim3);
-    for (int k : {i, j})
-      if (k < nlocal) {
-        w2[2 * k] += lam;
-        w2[2 * k + 1] += gam;
-      }
-  }
-  double mine[2] = {0.0, 0.0}, all[2] = {0.0, 0.0};
-  for (int k = 0; k < nlocal; k++) {
-    mine[0] = std::fmax(mine[0], w2[2 * k]);
-    mine[1] = std::fmax(mine[1], w2[2 * k + 1]);
-  }
+  map_slots();
+  double mine[2], all[2] = {0.0, 0.0};
+  slots.step_bounds(bonds(), atom->nlocal + atom->nghost, dt_inertia_factor, dim3 != 0, mine);
   MPI_Allreduce(mine, all, 2, MPI_DOUBLE, MPI_MAX, world);
   return all[0] > 0.0 ? icedem::critical_step(all[0], all[1]) : NO_BONDS_DT;
 }
