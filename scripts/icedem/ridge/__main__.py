@@ -1,11 +1,13 @@
-"""Command line of the ridge study: ``python -m icedem.ridge {run,study,status,analyse}``.
+"""Command line of the ridge study: ``python -m icedem.ridge {study,status,analyse}``.
 
     python -m icedem.ridge study --size full --lengths 10 --realisations 2 --nice 10
+    python -m icedem.ridge study --size full --lengths 10 --only 2     # one realisation, e.g. beside another
     python -m icedem.ridge status input_decks/ridge_3d/results/runs
     python -m icedem.ridge analyse input_decks/ridge_3d/results/runs --window 30 60
 
 ``study`` runs one process at a time, each realisation to its δ, and is safe to stop: called
-again it continues every run from its newest restart file.
+again it continues every run from its newest restart file. ``--only R`` runs realisation R
+alone, so that two commands can share two cores.
 """
 
 from __future__ import annotations
@@ -24,7 +26,7 @@ RESULTS = env.ROOT / "input_decks" / "ridge_3d" / "results"
 def _study(args) -> int:
     for length in args.lengths:
         count = args.realisations or runs.REALISATIONS.get(length, 2)
-        for r in range(1, count + 1):
+        for r in ([args.only] if args.only else range(1, count + 1)):
             rundir = runs.run_dir(args.out, length, r)
             target = float(dict(args.set).get("delta", runs.SIZES[args.size]["delta"]))
             if runs.delta_reached(rundir) >= target - 1e-9:
@@ -60,6 +62,8 @@ def main(argv=None) -> int:
                        help="ridge lengths L (m; default 10 30 60, the order of the study's runs)")
     study.add_argument("--realisations", type=int, default=0,
                        help="realisations per length (count; default the study's: 3 at 60 m, else 2)")
+    study.add_argument("--only", type=int, default=0, metavar="R",
+                       help="run only realisation R of each length (count from 1; default all)")
     study.add_argument("--np", type=int, default=1, help="MPI ranks per run (count, default 1)")
     study.add_argument("--nice", type=int, default=10, help="nice level of the runs (-, default 10)")
     study.add_argument("--out", type=Path, default=RESULTS / "runs",
@@ -79,6 +83,8 @@ def main(argv=None) -> int:
     if args.command == "study":
         if any(length <= 0 for length in args.lengths):
             parser.error("ridge lengths must be positive")
+        if args.only < 0:
+            parser.error(f"--only takes a realisation number from 1, got {args.only}")
         return _study(args)
     if args.command == "status":
         return _status(args)
