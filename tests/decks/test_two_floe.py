@@ -143,6 +143,39 @@ def test_energy_budget_closes_before_failure(tiny_runs):
     assert np.all(rec["Ediss_J_per_m"][pre] > -1e-3 * rec["Win_J_per_m"][pre].max())
 
 
+MECHANISMS = ("Dcontact_damping_J_per_m", "Dcontact_tangential_J_per_m", "Dcrushing_J_per_m",
+              "Dbond_damping_J_per_m", "Dbroken_bonds_J_per_m", "Ddrag_J_per_m")
+
+
+def test_energy_budget_by_mechanism_closes_until_the_first_break(tiny_runs):
+    """The record's balance (work in minus the change of elastic, potential and kinetic energy)
+    against what compute ice/energy counts per mechanism. Before the first break the gap is
+    velocity Verlet's own energy error, which does not grow: at most (omega dt)^2/4 of the
+    stored elastic energy, omega dt = 2 dtfactor for the stiffest bond mode (dt = dtfactor x
+    2/omega; docs/compute_ice_energy.md). Measured: 0.38 J against 207 J of work in, 0.013 of
+    that bound. The crushing the push causes shows in its own term."""
+    rec = two_floe.read_record(tiny_runs[0] / "record.dat")
+    parts = sum(rec[m] for m in MECHANISMS)
+    np.testing.assert_allclose(parts, rec["Dtotal_J_per_m"], rtol=1e-8, atol=1e-6)
+    pre = rec["nbroken"] == 0
+    assert pre.sum() > 10
+    gap = rec["Ediss_J_per_m"] - rec["Dtotal_J_per_m"]
+    omega_dt = 2 * two_floe.DEFAULTS["dtfactor"]
+    assert np.abs(gap[pre]).max() <= omega_dt ** 2 / 4 * rec["Eelastic_J_per_m"][pre].max()
+    assert rec["Dcrushing_J_per_m"][pre][-1] > 0.1 * rec["Win_J_per_m"][pre].max()
+
+
+@pytest.mark.xfail(strict=True, reason="after the failure, one interfloe contact at near-zero "
+                   "overlap holds a tangential spring energy far beyond its Coulomb bound, which "
+                   "the ledger counts as negative tangential dissipation and, when the contact "
+                   "ends, releases with 25 % more than the pair energy drops: the whole-run gap "
+                   "is 0.8 % of the work in (two_floe_2d README, 'Energy budget by mechanism')")
+def test_energy_budget_by_mechanism_closes_over_the_whole_push(tiny_runs):
+    rec = two_floe.read_record(tiny_runs[0] / "record.dat")
+    gap = rec["Ediss_J_per_m"] - rec["Dtotal_J_per_m"]
+    assert np.abs(gap).max() <= 1e-3 * rec["Win_J_per_m"].max()
+
+
 @pytest.fixture(scope="module")
 def tiny_sweep(tmp_path_factory):
     require_styles(*TWO_FLOE_STYLES)
