@@ -32,6 +32,7 @@ struct BlockPair {
 struct BlockHistory {
   Vec3 xi;
   double delta_p = 0.0;
+  bool sliding = false;    // the contact slid at its last step (its spring alone carried f_t)
 };
 
 struct BlockForces {
@@ -123,15 +124,15 @@ inline BlockForces block_contact(const BlockCoeff &c, const BlockPair &p, BlockH
     }
     const Vec3 xi_trial = xi;
     const double kt = c.ktr * kn;
-    const double gt = gn * c.sqrt_ktr;    // = dashpot(zeta, kt, meff)
+    const double gt = sticking_dashpot(gn * c.sqrt_ktr, h.sliding, advance);    // dashpot(zeta, kt, meff)
     const Vec3 ft = coulomb_friction(xi, vt, kt, gt, c.mu, out.fn, out.sliding);
     out.f = out.f + ft;
     const Vec3 nxft = cross(p.n, ft);
     out.torque_a = -p.ra * nxft;
     out.torque_b = -p.rb * nxft;
     energy_t = spring_energy(kt, xi);
-    // f_t = -k_t xi - gamma_t v_t, sliding or not (coulomb_friction resets xi to match)
-    out.f_damp_t = -gt * vt;
+    // f_t = -k_t xi - gamma_t v_t when sticking; sliding, the reset spring carries it alone
+    out.f_damp_t = out.sliding ? Vec3{} : -gt * vt;
     const Vec3 nxfd = cross(p.n, out.f_damp_t);
     out.tq_damp_a = -p.ra * nxfd;
     out.tq_damp_b = -p.rb * nxfd;
@@ -140,6 +141,7 @@ inline BlockForces block_contact(const BlockCoeff &c, const BlockPair &p, BlockH
       out.spring_before = spring_energy(kt, h.xi);
       out.spring_after = energy_t;
       h.xi = xi;
+      h.sliding = out.sliding;
     }
   }
   if (ROLLING) {

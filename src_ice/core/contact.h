@@ -116,9 +116,18 @@ inline Vec3 tangential_velocity(const Vec3 &dv, const Vec3 &w1, const Vec3 &w2, 
   return vr - dot(vr, n) * n;
 }
 
+// The tangential dashpot a contact's friction sees: none when it is re-evaluated without moving
+// its history on (the setup of a run, single()) after a step in which it slid, so that it applies
+// that step's force again (the reset spring alone); gamma_t otherwise.
+inline double sticking_dashpot(double gamma_t, bool slid, bool advance)
+{
+  return (!advance && slid) ? 0.0 : gamma_t;
+}
+
 // Coulomb friction with a history spring (Cundall & Strack 1979): trial force
 // f_t = -k_t xi - gamma_t v_t; if |f_t| > mu |f_n| it is scaled back onto the Coulomb
-// cone and the spring is reset to match, xi = -(f_t + gamma_t v_t)/k_t. Returns f_t.
+// cone and the spring is reset to carry it alone, xi = -f_t/k_t (not -(f_t + gamma_t v_t)/k_t,
+// with which a spring held against its dashpot stores energy no work paid for). Returns f_t.
 inline Vec3 coulomb_friction(Vec3 &xi, const Vec3 &vt, double kt, double gamma_t, double mu, double fn,
                              bool &sliding)
 {
@@ -128,7 +137,9 @@ inline Vec3 coulomb_friction(Vec3 &xi, const Vec3 &vt, double kt, double gamma_t
   sliding = ft2 > fmax * fmax;
   if (sliding) {
     ft = (ft2 > 0.0 ? fmax / std::sqrt(ft2) : 0.0) * ft;
-    xi = (kt > 0.0 ? -1.0 / kt : 0.0) * (ft + gamma_t * vt);
+    // the spring alone holds the Coulomb force: k_t |xi| = mu |f_n|, so it stores at most
+    // (mu f_n)^2/(2 k_t) and the dashpot does no work while sliding (docs/pair_ice_contact.md)
+    xi = (kt > 0.0 ? -1.0 / kt : 0.0) * ft;
   }
   return ft;
 }

@@ -37,6 +37,7 @@ struct FloeHistory {
   double delta_p = 0.0;
   bool failed = false;
   double area = 0.0, tfail = 0.0;
+  bool sliding = false;    // the contact slid at its last step (its spring alone carried f_t)
 };
 
 struct FloeForces {
@@ -86,7 +87,7 @@ inline FloeForces floe_contact(const FloeCoeff &c, const FloePair &p, FloeHistor
     }
     xi_trial = xi;
     kt = c.ktr * kn;
-    gt = dashpot(c.zeta, kt, p.meff);
+    gt = sticking_dashpot(dashpot(c.zeta, kt, p.meff), h.sliding, advance);
   }
 
   double fn = 0.0, fe = 0.0, area = 0.0;
@@ -160,8 +161,8 @@ inline FloeForces floe_contact(const FloeCoeff &c, const FloePair &p, FloeHistor
   out.failed = failed;
   out.f_damp_n = (fn - fe) * p.n;
   if (FRICTION) {
-    // f_t = -k_t xi - gamma_t v_t, sliding or not (coulomb_friction resets xi to match)
-    out.f_damp_t = -gt * vt;
+    // f_t = -k_t xi - gamma_t v_t when sticking; sliding, the reset spring carries it alone
+    out.f_damp_t = out.sliding ? Vec3{} : -gt * vt;
     const double nxfd = p.n.x * out.f_damp_t.y - p.n.y * out.f_damp_t.x;
     out.tz_damp_a = -p.ra * nxfd;
     out.tz_damp_b = -p.rb * nxfd;
@@ -172,7 +173,10 @@ inline FloeForces floe_contact(const FloeCoeff &c, const FloePair &p, FloeHistor
     }
   }
   if (advance) {
-    if (FRICTION) h.xi = xi;
+    if (FRICTION) {
+      h.xi = xi;
+      h.sliding = out.sliding;
+    }
     h.delta_p = delta_p;
     h.failed = failed;
     h.area = area_prev;

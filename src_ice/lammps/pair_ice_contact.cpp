@@ -186,6 +186,7 @@ template <int FRICTION, int PLASTIC, int ROLLING, int CORE, int BONDS> void Pair
     if (HISTORY) {
       h.xi = Vec3{t.hi[H_XI0], t.hi[H_XI1], t.hi[H_XI2]};
       h.delta_p = t.hi[H_DELTA_P];
+      h.sliding = t.hi[H_SLIDING] != 0.0;
     }
     const icedem::BlockForces out =
         icedem::block_contact<FRICTION, PLASTIC, ROLLING, CORE>(law, p, h, dt, update_history);
@@ -247,6 +248,7 @@ double PairIceContact::single(int i, int j, int itype, int jtype, double rsq, do
   if (h) {
     hist.xi = Vec3{h[H_XI0], h[H_XI1], h[H_XI2]};
     hist.delta_p = h[H_DELTA_P];
+    hist.sliding = h[H_SLIDING] != 0.0;
   }
   const icedem::BlockForces out = block_law(law_features, laws[itype][jtype], p, hist);
   fforce = out.fn / r;

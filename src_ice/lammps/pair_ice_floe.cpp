@@ -252,7 +252,7 @@ icedem::FloeHistory history_of(const double *hs)
 {
   using P = PairIceFloe;
   return icedem::FloeHistory{Vec3{hs[P::F_XI0], hs[P::F_XI1], 0.0}, hs[P::F_DELTA_P], hs[P::F_FAILED] != 0.0,
-                             hs[P::F_AREA], hs[P::F_TFAIL]};
+                             hs[P::F_AREA], hs[P::F_TFAIL], hs[P::F_SLIDING] != 0.0};
 }
 
 template <bool FRICTION> void store_history(double *hs, const icedem::FloeHistory &h, bool sliding)

@@ -176,6 +176,7 @@ template <bool FRICTION, bool PLASTIC, bool ROLLING, bool CORE> void PairIceCont
       if (HISTORY) {
         h.xi = Vec3{hi[H_XI0], hi[H_XI1], hi[H_XI2]};
         h.delta_p = hi[H_DELTA_P];
+        h.sliding = hi[H_SLIDING] != 0.0;
       }
       const icedem::BlockForces out =
           icedem::block_contact<FRICTION, PLASTIC, ROLLING, CORE>(laws[type[i]][type[j]], p, h, dt, advance);

@@ -188,7 +188,7 @@ template <bool FRICTION, bool HEAL> void PairIceFloe::eval()
       double *hi = history->touch(i, tag[j]);
       double *hj = j < nlocal ? history->touch(j, tag[i]) : nullptr;
       icedem::FloeHistory h{Vec3{hi[F_XI0], hi[F_XI1], 0.0}, hi[F_DELTA_P], hi[F_FAILED] != 0.0, hi[F_AREA],
-                            hi[F_TFAIL]};
+                            hi[F_TFAIL], hi[F_SLIDING] != 0.0};
       const icedem::FloeForces out =
           icedem::floe_contact<FRICTION, false, HEAL>(laws[type[i]][type[j]], p, h, dt, advance);
       if (advance)

@@ -115,13 +115,33 @@ TEST(ContactLaw, CoulombCapRescalesTheSpring)
   EXPECT_NEAR(norm(ft), mu * fn, 1e-12);
   EXPECT_NEAR(norm(xi), mu * fn / kt, 1e-18);
   EXPECT_NEAR(xi.x / xi.y, 0.75, 1e-14);
-  // with damping, the reset spring reproduces the capped force: -kt xi - gt vt = ft
+  // with damping, the reset spring alone carries the capped force: -kt xi = ft
   const Vec3 v2{0.01, 0.0, 0.0};
   xi = Vec3{1e-2, 0.0, 0.0};
   ft = coulomb_friction(xi, v2, kt, 2e3, mu, fn, sliding);
-  const Vec3 back = -kt * xi - 2e3 * v2;
-  EXPECT_NEAR(back.x, ft.x, 1e-9);
+  EXPECT_NEAR(-kt * xi.x, ft.x, 1e-9);
   EXPECT_NEAR(ft.x, -mu * fn, 1e-9);
+}
+
+TEST(ContactLaw, SlidingAgainstAStrongDashpotStoresNoMoreThanTheCoulombSpring)
+{
+  // a light contact (mu fn = 4 N) sliding at 0.1 m/s with a dashpot force of 1000 N: the spring
+  // keeps at most (mu fn)^2/(2 kt), and when the slide slows to 1 mm/s in the same direction the
+  // friction still opposes it (a spring holding the dashpot's 1000 N would push along the motion)
+  const double kt = 1e5, gt = 1e4, mu = 0.4, fn = 10.0, dt = 1e-3;
+  const Vec3 fast{0.1, 0.0, 0.0}, slow{1e-3, 0.0, 0.0};
+  Vec3 xi{};
+  bool sliding = false;
+  for (int step = 0; step < 10; step++) {
+    xi = xi + dt * fast;
+    const Vec3 ft = coulomb_friction(xi, fast, kt, gt, mu, fn, sliding);
+    EXPECT_TRUE(sliding);
+    EXPECT_NEAR(ft.x, -mu * fn, 1e-12);
+    EXPECT_LE(0.5 * kt * dot(xi, xi), (mu * fn) * (mu * fn) / (2.0 * kt) * (1.0 + 1e-12));
+  }
+  xi = xi + dt * slow;
+  const Vec3 ft = coulomb_friction(xi, slow, kt, gt, mu, fn, sliding);
+  EXPECT_LT(ft.x, 0.0);
 }
 
 TEST(ContactLaw, SpringRotationKeepsLengthInTangentPlane)

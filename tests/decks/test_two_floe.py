@@ -165,15 +165,20 @@ def test_energy_budget_by_mechanism_closes_until_the_first_break(tiny_runs):
     assert rec["Dcrushing_J_per_m"][pre][-1] > 0.1 * rec["Win_J_per_m"][pre].max()
 
 
-@pytest.mark.xfail(strict=True, reason="after the failure, one interfloe contact at near-zero "
-                   "overlap holds a tangential spring energy far beyond its Coulomb bound, which "
-                   "the ledger counts as negative tangential dissipation and, when the contact "
-                   "ends, releases with 25 % more than the pair energy drops: the whole-run gap "
-                   "is 0.8 % of the work in (two_floe_2d README, 'Energy budget by mechanism')")
 def test_energy_budget_by_mechanism_closes_over_the_whole_push(tiny_runs):
+    """Past the failure too: within Verlet's bound on the largest stored elastic energy, and
+    below 1e-3 of the work in (4.8e-4 measured). Before a sliding spring carried the Coulomb
+    force alone, one interfloe contact held spring energy against its dashpot and the gap was
+    8e-3 of the work in (docs/pair_ice_contact.md, "Friction")."""
     rec = two_floe.read_record(tiny_runs[0] / "record.dat")
-    gap = rec["Ediss_J_per_m"] - rec["Dtotal_J_per_m"]
-    assert np.abs(gap).max() <= 1e-3 * rec["Win_J_per_m"].max()
+    gap = np.abs(rec["Ediss_J_per_m"] - rec["Dtotal_J_per_m"]).max()
+    omega_dt = 2 * two_floe.DEFAULTS["dtfactor"]
+    assert gap <= omega_dt ** 2 / 4 * rec["Eelastic_J_per_m"].max()
+    assert gap <= 1e-3 * rec["Win_J_per_m"].max()
+    # the tangential term no longer falls (it fell by 279 J/m then); what is left is a dip of
+    # the dashpot's trapezoidal work at a stick-slip switch (0.075 J/m measured, of 235)
+    tangential = rec["Dcontact_tangential_J_per_m"]
+    assert np.diff(tangential).min() >= -1e-3 * tangential[-1]
 
 
 @pytest.fixture(scope="module")

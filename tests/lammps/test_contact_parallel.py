@@ -42,7 +42,12 @@ def test_pile_same_on_1_2_4_ranks(run_mpi):
         run = run_mpi(pile_deck(steps=1000), nprocs=nprocs, name="pile")
         got = match_atoms(start, ref, read_dump(run.workdir / "start.txt"), read_dump(run.workdir / "pos.txt"))
         assert np.abs(got[:, 1:4] - ref[:, 1:4]).max() <= TOL * scale, nprocs
-        assert np.abs(got[:, 4:7] - ref[:, 4:7]).max() <= 1e-8 * vscale, nprocs
+        # a sliding contact's spring is reset to carry the Coulomb force alone, so a round-off
+        # difference that flips one contact between sticking and sliding moves its spring by
+        # gamma_t v_t / k_t: the velocities of this frictional pile part faster than its
+        # positions (2.2e-8 of the largest velocity at 4 ranks after 1000 steps, 1.6e-10 with
+        # the earlier reset -(f_t + gamma_t v_t)/k_t; docs/pair_ice_contact.md, "Friction")
+        assert np.abs(got[:, 4:7] - ref[:, 4:7]).max() <= 1e-7 * vscale, nprocs
 
 
 def test_restart_mid_run_reproduces_uninterrupted_run(tmp_path, serial_reference):

@@ -63,7 +63,7 @@ def main(argv=None) -> int:
     study.add_argument("--realisations", type=int, default=0,
                        help="realisations per length (count; default the study's: 3 at 60 m, else 2)")
     study.add_argument("--only", type=int, default=0, metavar="R",
-                       help="run only realisation R of each length (count from 1; default all)")
+                       help="run only realisation R of each length (count, from 1; default all)")
     study.add_argument("--np", type=int, default=1, help="MPI ranks per run (count, default 1)")
     study.add_argument("--nice", type=int, default=10, help="nice level of the runs (-, default 10)")
     study.add_argument("--out", type=Path, default=RESULTS / "runs",
