@@ -22,13 +22,6 @@
 
 #include <cmath>
 
-// The per-bond kernels below are called once per bond per step: force them inline (GCC/Clang).
-#if defined(__GNUC__)
-#define ICEDEM_HOT inline __attribute__((always_inline))
-#else
-#define ICEDEM_HOT inline
-#endif
-
 namespace icedem {
 
 

@@ -5,6 +5,14 @@
 
 #include <cmath>
 
+// Functions called once per bond or contact per step (kernels, the loops' helpers): forced
+// inline (GCC/Clang), so splitting a loop into named pieces costs no call.
+#if defined(__GNUC__)
+#define ICEDEM_HOT inline __attribute__((always_inline))
+#else
+#define ICEDEM_HOT inline
+#endif
+
 namespace icedem {
 
 struct Vec3 {

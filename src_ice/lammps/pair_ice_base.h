@@ -138,6 +138,10 @@ class PairIceBase : public Pair {
     double plastic = 0.0, slip = 0.0, spring_before = 0.0, spring_after = 0.0;
   };
   template <bool TORQUE> void tally_dissipation(const Touch &t, const Action &act, bool j_owned, Events &events);
+  template <bool TORQUE, bool DIM3>
+  void scatter(const Touch &t, const Action &act, bool j_owned, double **f, double **torque);
+  template <bool HISTORY, bool DIM3> Touch touch_of(int i, int j, double rsq, short *hint);
+  bool excluded(int i, int j, int jentry) const;
   void book_events(const Events &events);
   // the loop over the neighbour list of both styles (pair_ice_loop.h); TORQUE: the law has
   // torques; DIM3: 3D (else the plan view: x, y and the spin about z)

@@ -33,11 +33,6 @@ PairIceBase::Counts PairIceBase::contact_loop(Law law)
   const double *radius = atom->radius;
   const tagint *tag = atom->tag;
   const int nlocal = atom->nlocal;
-  const int *num_bond = atom->num_bond;
-  int *const *bond_type = atom->bond_type;
-  tagint *const *bond_atom = atom->bond_atom;
-  const double *special_lj = force->special_lj;
-  const int skip = skip_bonded;
   Counts counts;
   Events events;
 
@@ -70,62 +65,83 @@ PairIceBase::Counts PairIceBase::contact_loop(Law law)
         }
         continue;
       }
-      if (BONDS) {
-        const int sb = (jlist[jj] >> SBBITS) & 3;
-        if (sb && special_lj[sb] == 0.0) continue;
-        if (skip && bonded(i, j, num_bond, bond_type, bond_atom, tag)) continue;
-      }
+      if (BONDS && excluded(i, j, jlist[jj])) continue;
       if (tag[i] == tag[j]) continue;
       if (HISTORY && j < nlocal) history->prefetch(j, hint[2 * jj + 1]);
 
-      // compute from the lower-tag atom's side, so every owner does the same arithmetic
-      Touch t;
-      t.i = i;
-      t.j = j;
-      t.swap = tag[i] > tag[j];
-      t.a = t.swap ? j : i;
-      t.b = t.swap ? i : j;
-      t.rsq = rsq;
-      t.d = icedem::Vec3{x[t.a][0] - x[t.b][0], x[t.a][1] - x[t.b][1], DIM3 ? x[t.a][2] - x[t.b][2] : 0.0};
-      if (HISTORY) {
-        t.hi = history->touch(i, tag[j], hint[2 * jj]);
-        if (j < nlocal) t.hj = history->touch(j, tag[i], hint[2 * jj + 1]);
-      }
+      const Touch t = touch_of<HISTORY, DIM3>(i, j, rsq, HISTORY ? hint + 2 * jj : nullptr);
       const Action act = law(t);
-
-      // force act.f and torque act.tq_a act on a; -act.f and act.tq_b on b
-      const icedem::Vec3 &fvec = act.f;
-      const double sgn = t.swap ? -1.0 : 1.0;
-      f[i][0] += sgn * fvec.x;
-      f[i][1] += sgn * fvec.y;
-      if (DIM3) f[i][2] += sgn * fvec.z;
-      const icedem::Vec3 &ti = t.swap ? act.tq_b : act.tq_a;
-      const icedem::Vec3 &tj = t.swap ? act.tq_a : act.tq_b;
-      if (TORQUE) {
-        if (DIM3) icedem::add_to_array(torque[i], ti);
-        else torque[i][2] += ti.z;
-      }
-      const double w = j < nlocal ? 1.0 : 0.5;
-      if (j < nlocal) {
-        f[j][0] -= sgn * fvec.x;
-        f[j][1] -= sgn * fvec.y;
-        if (DIM3) f[j][2] -= sgn * fvec.z;
-        if (TORQUE) {
-          if (DIM3) icedem::add_to_array(torque[j], tj);
-          else torque[j][2] += tj.z;
-        }
-      }
+      scatter<TORQUE, DIM3>(t, act, j < nlocal, f, torque);
       if (ledger) tally_dissipation<TORQUE>(t, act, j < nlocal, events);
+      // a contact with a ghost is counted by both owners: half each
+      const double w = j < nlocal ? 1.0 : 0.5;
       counts.contacts += w;
       if (act.marked) counts.marked += w;
       if (act.sliding) counts.sliding += w;
-
-      if (evflag) ev_tally_xyz(i, j, nlocal, 0, act.energy, 0.0, fvec.x, fvec.y, fvec.z, t.d.x, t.d.y, t.d.z);
+      if (evflag) ev_tally_xyz(i, j, nlocal, 0, act.energy, 0.0, act.f.x, act.f.y, act.f.z, t.d.x, t.d.y, t.d.z);
     }
   }
   if (HISTORY) history->end_step();
   if (ledger && !update->setupflag) book_events(events);
   return counts;
+}
+
+// the bonded-pair rule: a pair whose special weight is 0, or (skip_bonded) joined by an intact
+// bond, has no contact (jentry: the neighbour-list entry with its special bits)
+ICEDEM_HOT bool PairIceBase::excluded(int i, int j, int jentry) const
+{
+  const int sb = (jentry >> SBBITS) & 3;
+  if (sb && force->special_lj[sb] == 0.0) return true;
+  return skip_bonded && bonded(i, j, atom->num_bond, atom->bond_type, atom->bond_atom, atom->tag);
+}
+
+// the touching pair (i, j) seen from its lower-ID atom a, so that every owner does the same
+// arithmetic, with the history rows of both owners (hint: the entry's two row hints)
+template <bool HISTORY, bool DIM3>
+ICEDEM_HOT PairIceBase::Touch PairIceBase::touch_of(int i, int j, double rsq, short *hint)
+{
+  double **x = atom->x;
+  const tagint *tag = atom->tag;
+  Touch t;
+  t.i = i;
+  t.j = j;
+  t.swap = tag[i] > tag[j];
+  t.a = t.swap ? j : i;
+  t.b = t.swap ? i : j;
+  t.rsq = rsq;
+  t.d = icedem::Vec3{x[t.a][0] - x[t.b][0], x[t.a][1] - x[t.b][1], DIM3 ? x[t.a][2] - x[t.b][2] : 0.0};
+  if (HISTORY) {
+    t.hi = history->touch(i, tag[j], hint[0]);
+    if (j < atom->nlocal) t.hj = history->touch(j, tag[i], hint[1]);
+  }
+  return t;
+}
+
+// a contact's force and torques on its atoms: act.f and act.tq_a on a, -act.f and act.tq_b on b
+// (i is a unless t.swap; j only where it is owned, newton off)
+template <bool TORQUE, bool DIM3>
+ICEDEM_HOT void PairIceBase::scatter(const Touch &t, const Action &act, bool j_owned, double **f, double **torque)
+{
+  const icedem::Vec3 &fvec = act.f;
+  const double sgn = t.swap ? -1.0 : 1.0;
+  const int i = t.i, j = t.j;
+  f[i][0] += sgn * fvec.x;
+  f[i][1] += sgn * fvec.y;
+  if (DIM3) f[i][2] += sgn * fvec.z;
+  const icedem::Vec3 &ti = t.swap ? act.tq_b : act.tq_a;
+  const icedem::Vec3 &tj = t.swap ? act.tq_a : act.tq_b;
+  if (TORQUE) {
+    if (DIM3) icedem::add_to_array(torque[i], ti);
+    else torque[i][2] += ti.z;
+  }
+  if (!j_owned) return;
+  f[j][0] -= sgn * fvec.x;
+  f[j][1] -= sgn * fvec.y;
+  if (DIM3) f[j][2] -= sgn * fvec.z;
+  if (TORQUE) {
+    if (DIM3) icedem::add_to_array(torque[j], tj);
+    else torque[j][2] += tj.z;
+  }
 }
 
 // compute ice/energy: the dashpots' forces and torques on the owned atoms of the pair, and its

@@ -16,10 +16,6 @@ SRC = ROOT / "src_ice"
 MAX_FILE_LINES = 500
 MAX_LOOP_FUNCTION_LINES = 60
 LOOP = re.compile(r"for \(int \w+ = \w+; \w+ < (nlocal|nall|inum|jnum|nb|list->inum|atom->nlocal)\b")
-# loops kept whole, with the reason: split into inlined steps (bonded-pair rule, lower-ID touch,
-# scatter), the contact loop cost ice/contact 11 % more instructions per contact with friction
-# (callgrind of make bench's pile scene; docs/design.md, "Size")
-EXEMPT = {"PairIceBase::contact_loop"}
 KEYWORD_HEAD = re.compile(r"\b(if|for|while|switch|catch)\s*\($")
 
 
@@ -73,7 +69,7 @@ def test_no_loop_function_over_60_lines():
         if "lammps" not in p.parts:
             continue
         for name, first, last, body in functions(p.read_text()):
-            if LOOP.search(body) and last - first + 1 > MAX_LOOP_FUNCTION_LINES and name not in EXEMPT:
+            if LOOP.search(body) and last - first + 1 > MAX_LOOP_FUNCTION_LINES:
                 long[f"{p.relative_to(ROOT)}:{first} {name}"] = last - first + 1
     assert not long, long
 
