@@ -26,6 +26,55 @@ def test_force_statistics_closed_form():
         records.force_statistics(delta, force, (70.0, 80.0))
 
 
+def test_smoothed_std_keeps_slow_fluctuation_and_drops_fast():
+    """Records every 0.016 m: a sawtooth alternating every record (std 1) averages out over
+    0.2 m (13 records: what is left is the odd record's 1/13); a sine of 5 m period keeps its
+    std (1/sqrt 2) to within the running mean's attenuation sinc(0.2/5) = 0.997."""
+    delta = np.arange(0.0, 30.0, 0.016)
+    fast = (-1.0) ** np.arange(len(delta))
+    slow = np.sin(2 * np.pi * delta / 5.0)
+    window = (5.0, 25.0)
+    assert records.force_statistics(delta, fast, window)[1] == pytest.approx(1.0, rel=1e-3)
+    assert records.smoothed_std(delta, fast, window) < 1.0 / 12
+    s = records.smoothed_std(delta, slow, window)
+    assert s == pytest.approx(records.force_statistics(delta, slow, window)[1] * np.sinc(0.2 / 5.0), rel=5e-3)
+    with pytest.raises(ValueError):
+        records.smoothed_std(delta, slow, (40.0, 50.0))
+
+
+def write_run(root, name, delta, force, broken, zmin):
+    """A run directory with only its force record (and a run.json) for the analysis."""
+    d = Path(root) / name
+    d.mkdir(parents=True)
+    rows = [f"{k} {x} {f} 0 {b} 0 0 0 0 {z}" for k, (x, f, b, z) in enumerate(zip(delta, force, broken, zmin))]
+    (d / "ridge_force.txt").write_text("\n".join(["# " + " ".join(records.COLUMNS)] + rows) + "\n")
+    (d / "run.json").write_text("{}")
+
+
+def test_timestep_check_compares_realisations_at_dt_and_dt_over_2(tmp_path):
+    """Two realisations at each dt, with known means: the table gives each dt's mean over
+    realisations, their spread, and the change against it; a run short of the window is refused."""
+    from icedem.ridge import study
+
+    delta = np.arange(0.0, 10.01, 0.01)
+    for root, level in (("coarse", 0.0), ("fine", 1.0)):
+        for r, shift in ((1, -1.0), (2, 1.0)):
+            force = 100.0 + level + shift + np.sin(40 * delta)
+            write_run(tmp_path / root, f"L10_r{r}", delta, force, np.minimum(delta * 10, 50 + r), np.full_like(delta, -1.0 - r - level * 0.1))
+    table = study.timestep_check(tmp_path / "coarse", tmp_path / "fine", (2.0, 10.0))
+    mean = table["statistics"]["mean_F_per_L"]
+    assert table["runs"] == ["L10_r1", "L10_r2"]
+    assert mean["dt"]["mean"] == pytest.approx(100.0, abs=0.02)
+    assert mean["dt/2"]["mean"] == pytest.approx(101.0, abs=0.02)
+    assert mean["dt"]["spread"] == pytest.approx(math.sqrt(2.0), rel=1e-3)    # values -1, +1 about 100
+    assert mean["change_over_spread"] == pytest.approx(1.0 / math.sqrt(2.0), rel=2e-3)
+    assert table["statistics"]["broken_bonds"]["dt"]["values"] == [51, 52]
+    assert table["statistics"]["deepest_ice_m"]["dt/2"]["values"] == pytest.approx([-2.1, -3.1])
+    write_run(tmp_path / "short", "L10_r1", delta[:500], np.ones(500), np.zeros(500), -np.ones(500))
+    with pytest.raises(ValueError, match="short of the window"):
+        study.window_statistics(tmp_path / "short" / "L10_r1", (2.0, 10.0))
+
+
 def test_resumed_record_supersedes_what_the_interrupted_sitting_wrote_past_its_checkpoint(tmp_path):
     """Sitting 1 wrote steps 0-6 and was killed; its checkpoint was at step 4; sitting 2 starts
     at 4: the record is 0-3 from sitting 1, then 4-8 from sitting 2."""
@@ -156,3 +205,29 @@ def test_committed_statistics_are_those_of_the_committed_records():
             mean, std = records.force_statistics(rec["delta"], rec["F_per_L"], run["window"])
             assert run["mean_F_per_L"] == pytest.approx(mean, rel=1e-9)
             assert run["std_F_per_L"] == pytest.approx(std, rel=1e-9)
+            assert run["std_F_per_L_smoothed_0.2m"] == pytest.approx(
+                records.smoothed_std(rec["delta"], rec["F_per_L"], run["window"]), rel=1e-9)
+    for entry in summary["per_L"]:
+        done = [r for r in summary["runs"] if r["L"] == entry["L"] and r.get("mean_F_per_L") is not None]
+        assert entry["complete"] == len(done)
+        if done:
+            means = [r["mean_F_per_L"] for r in done]
+            assert entry["mean_F_per_L"] == pytest.approx(np.mean(means), rel=1e-9)
+            assert entry["std_F_per_L"] == pytest.approx(np.mean([r["std_F_per_L"] for r in done]), rel=1e-9)
+            if len(done) > 1:
+                assert entry["spread_of_means"] == pytest.approx(np.std(means, ddof=1), rel=1e-9)
+
+
+def test_committed_time_step_check_is_that_of_the_committed_records():
+    """results/timestep_check.json (dt against dt/2) recomputed from the committed records."""
+    from icedem.ridge import study
+
+    path = RESULTS / "timestep_check.json"
+    if not path.exists():
+        pytest.skip("no committed time-step check")
+    table = json.loads(path.read_text())
+    again = study.timestep_check(RESULTS / "runs", RESULTS / "runs_half_dt", tuple(table["window"]))
+    assert again["runs"] == table["runs"]
+    for key, row in table["statistics"].items():
+        for label in ("dt", "dt/2"):
+            assert again["statistics"][key][label]["values"] == pytest.approx(row[label]["values"], rel=1e-12)

@@ -1,9 +1,10 @@
-"""Command line of the ridge study: ``python -m icedem.ridge {study,status,analyse}``.
+"""Command line of the ridge study: ``python -m icedem.ridge {study,status,analyse,timestep}``.
 
     python -m icedem.ridge study --size full --lengths 10 --realisations 2 --nice 10
     python -m icedem.ridge study --size full --lengths 10 --only 2     # one realisation, e.g. beside another
     python -m icedem.ridge status input_decks/ridge_3d/results/runs
     python -m icedem.ridge analyse input_decks/ridge_3d/results/runs --window 30 60
+    python -m icedem.ridge timestep --window 2 10     # runs/ at dt against runs_half_dt/ at dt/2
 
 ``study`` runs one process at a time, each realisation to its δ, and is safe to stop: called
 again it continues every run from its newest restart file. ``--only R`` runs realisation R
@@ -79,6 +80,15 @@ def main(argv=None) -> int:
     ana.add_argument("--window", type=float, nargs=2, default=(30.0, 60.0), metavar=("LO", "HI"),
                      help="window of ice pushed for the force statistics (m; default 30 60, the study's)")
     ana.add_argument("--figures", type=Path, default=RESULTS, help="where figures and tables go")
+    ts = sub.add_parser("timestep", help="the reported statistics at dt against dt/2, over realisations")
+    ts.add_argument("coarse", type=Path, nargs="?", default=RESULTS / "runs",
+                    help="directory of the runs at the deck's dt (default results/runs)")
+    ts.add_argument("fine", type=Path, nargs="?", default=RESULTS / "runs_half_dt",
+                    help="directory of the same realisations at dt/2 (default results/runs_half_dt)")
+    ts.add_argument("--window", type=float, nargs=2, default=(2.0, 10.0), metavar=("LO", "HI"),
+                    help="window of ice pushed (m; default 2 10)")
+    ts.add_argument("--out", type=Path, default=RESULTS / "timestep_check.json",
+                    help="where the table goes (JSON; default results/timestep_check.json)")
     args = parser.parse_args(argv)
     if args.command == "study":
         if any(length <= 0 for length in args.lengths):
@@ -88,6 +98,17 @@ def main(argv=None) -> int:
         return _study(args)
     if args.command == "status":
         return _status(args)
+    if args.command == "timestep":
+        import json
+
+        from icedem.ridge import study as study_analysis
+        table = study_analysis.timestep_check(args.coarse, args.fine, tuple(args.window))
+        args.out.write_text(json.dumps(table, indent=1))
+        for key, row in table["statistics"].items():
+            print(f"{key}: dt {row['dt']['mean']:.4g}, dt/2 {row['dt/2']['mean']:.4g} "
+                  f"(change {row['change']:+.3g}, {row['change_over_spread'] or float('nan'):+.2f} spreads)")
+        print(f"wrote {args.out}")
+        return 0
     from icedem.ridge import study as study_analysis
     study_analysis.main(args)
     return 0

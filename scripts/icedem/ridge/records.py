@@ -54,6 +54,22 @@ def force_statistics(delta, force_per_length, window):
     return float(values.mean()), float(values.std(ddof=1))
 
 
+def smoothed_std(delta, force_per_length, window, width: float = 0.2):
+    """Standard deviation over ``window`` of F/L averaged over ``width`` m of push (a running mean
+    over the records within ±width/2): the fluctuation slower than the contacts' own, which
+    averages over contacts as L^-1/2 on its own (results/README.md)."""
+    lo, hi = window
+    inside = np.nonzero((delta >= lo) & (delta <= hi))[0]
+    if len(inside) < 2:
+        raise ValueError(f"fewer than two force records in the window delta = {lo}..{hi} m")
+    d, f = delta[inside], force_per_length[inside]
+    csum = np.concatenate([[0.0], np.cumsum(f)])
+    left = np.searchsorted(d, d - 0.5 * width, side="left")
+    right = np.searchsorted(d, d + 0.5 * width, side="right")
+    means = (csum[right] - csum[left]) / (right - left)
+    return float(means.std(ddof=1))
+
+
 def first_contact(record: dict) -> float:
     """δ of the first record with a force on the rigid floe (m); NaN if none."""
     loaded = np.nonzero(record["F_per_L"] != 0.0)[0]

@@ -68,6 +68,7 @@ def run_summary(rundir: Path, window) -> dict:
             pos, radius, float(v["h"]), float(v["rho_i"]), float(v["rho_w"])).max() / float(v["a"]))
     if entry["delta_reached"] >= window[1] - 1e-9:
         entry["mean_F_per_L"], entry["std_F_per_L"] = records.force_statistics(rec["delta"], rec["F_per_L"], window)
+        entry["std_F_per_L_smoothed_0.2m"] = records.smoothed_std(rec["delta"], rec["F_per_L"], window)
     return entry
 
 
@@ -129,8 +130,11 @@ def per_length(entries) -> list:
         if done:
             means = np.array([e["mean_F_per_L"] for e in done])
             stds = np.array([e["std_F_per_L"] for e in done])
+            smooth = np.array([e["std_F_per_L_smoothed_0.2m"] for e in done])
             row.update(mean_F_per_L=float(means.mean()), std_F_per_L=float(stds.mean()),
-                       spread_of_means=float(means.std(ddof=1)) if len(done) > 1 else None)
+                       spread_of_means=float(means.std(ddof=1)) if len(done) > 1 else None,
+                       spread_of_stds=float(stds.std(ddof=1)) if len(done) > 1 else None,
+                       std_F_per_L_smoothed_0_2m=float(smooth.mean()))
         out.append(row)
     return out
 
@@ -223,6 +227,46 @@ def main(args) -> None:
               f"{e['broken_bonds']} broken bonds, largest overlaps ice {e['max_overlap_ice_a']:.3f} a, "
               f"floe <= {e['max_overlap_floe_a']:.3f} a")
     print(f"wrote {Path(args.figures) / 'summary.json'}")
+
+
+def window_statistics(rundir: Path, window) -> dict:
+    """One run over the push window [lo, hi]: mean, std and 0.2 m-smoothed std of F/L, the
+    broken bonds at hi and the deepest ice up to hi (its z, m; the water line is z = 0)."""
+    rec = records.read_force(rundir)
+    lo, hi = window
+    if rec["delta"][-1] < hi - 1e-9:
+        raise ValueError(f"{rundir}: reached delta = {rec['delta'][-1]:g} m, short of the window's end {hi:g} m")
+    mean, std = records.force_statistics(rec["delta"], rec["F_per_L"], window)
+    upto = rec["delta"] <= hi + 1e-9
+    return {"mean_F_per_L": mean, "std_F_per_L": std,
+            "std_F_per_L_smoothed_0.2m": records.smoothed_std(rec["delta"], rec["F_per_L"], window),
+            "broken_bonds": int(rec["broken"][upto][-1]), "deepest_ice_m": float(rec["z_min"][upto].min())}
+
+
+def timestep_check(coarse_root: Path, fine_root: Path, window) -> dict:
+    """The statistics the study reports, per realisation, at the deck's dt (runs under
+    ``coarse_root``) and at dt/2 (the same realisations under ``fine_root``) over ``window``:
+    per dt the mean over realisations and their spread (std between realisations), and the
+    change from dt to dt/2 against that spread. Runs differ step by step once ice breaks, so
+    the distributions, not the records, are compared."""
+    out = {"window": list(window), "statistics": {}}
+    names = sorted(p.parent.name for p in Path(fine_root).glob("*/run.json"))
+    per = {"dt": [window_statistics(Path(coarse_root) / n, window) for n in names],
+           "dt/2": [window_statistics(Path(fine_root) / n, window) for n in names]}
+    out["runs"] = names
+    for key in per["dt"][0]:
+        row = {}
+        for label, stats in per.items():
+            values = np.array([s[key] for s in stats], dtype=float)
+            row[label] = {"values": values.tolist(), "mean": float(values.mean()),
+                          "spread": float(values.std(ddof=1)) if len(values) > 1 else None}
+        change = row["dt/2"]["mean"] - row["dt"]["mean"]
+        spreads = [row[k]["spread"] for k in ("dt", "dt/2") if row[k]["spread"] is not None]
+        row["change"] = change
+        row["relative_change"] = change / row["dt"]["mean"] if row["dt"]["mean"] else None
+        row["change_over_spread"] = change / max(spreads) if spreads and max(spreads) > 0 else None
+        out["statistics"][key] = row
+    return out
 
 
 def feed_check(whole: Path, fed: Path, window) -> dict:
