@@ -147,6 +147,24 @@ def test_rest_and_reactivation_counted_exactly(tmp_path):
     assert (rest["tracked"], rest["came_to_rest"], rest["long_trajectories"], rest["reactivated"]) == (1, 1, 1, 0)
 
 
+def test_blunted_lip_is_where_a_sphere_touches_both_faces_of_the_wedge():
+    """A sphere of radius r on the bisector of the floe's 30° lip, r / sin 15° from the edge,
+    lies inside the wedge touching the top and the face (its centre r inside: the outline
+    measure gives r + r); any nearer the edge, it would poke out of one face."""
+    h, rho_i, rho_w, r = 0.95, 920.0, 1010.0, 0.1
+    top = 2 * h * (1 - rho_i / rho_w)
+    bisector = np.array([np.cos(np.pi / 12), -np.sin(np.pi / 12)])    # 15° below the top, into the floe
+    for factor in (1.0, 0.9):
+        dist = factor * rubble.blunted_lip(r)
+        c = np.array([[dist * bisector[0], 0.0, top + dist * bisector[1]]])
+        depth = rubble.floe_penetration(c, r, h, rho_i, rho_w)[0] - r    # centre's depth inside
+        if factor == 1.0:
+            assert depth == pytest.approx(r, abs=1e-12)
+        else:
+            assert depth < r
+        assert rubble.lip_distance(c, h, rho_i, rho_w)[0] == pytest.approx(dist)
+
+
 def test_rubble_is_what_broke_or_left_the_level_sheet():
     """Three particles over two frames: one stays level, one sinks 0.6 m (> h/2 = 0.475 m) into
     the keel, one sinks 0.4 m (level ice bending, not rubble): only the second is rubble."""

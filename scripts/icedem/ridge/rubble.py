@@ -182,6 +182,20 @@ def geometry(positions, radius, mass, length, h, rho_i, rho_w, bin_width, x_rang
 
 
 
+def lip_distance(positions, h, rho_i, rho_w):
+    """Distance of each centre from the rigid floe's lip (x = 0, its top), in the x-z plane (m)."""
+    top = 2 * h * (1 - rho_i / rho_w)
+    return np.hypot(positions[..., 0], positions[..., 2] - top)
+
+
+def blunted_lip(rigid_radius):
+    """How far from its edge a 30° wedge built of spheres of radius r is blunted: no sphere inside
+    the wedge can sit nearer the edge than the one touching both faces, whose centre is
+    r / sin 15° = 3.86 r from it (m). A sphere riding over the lip passes the outline there
+    without entering the floe's particles."""
+    return rigid_radius / np.sin(np.pi / 12)
+
+
 def floe_penetration(positions, radius, h, rho_i, rho_w):
     """How far each ice particle's surface passes into the rigid floe (m; negative: its gap),
     the floe as the deck builds it in the x-z plane: 2h thick, floating (top 2h(1 - rho_i/rho_w),

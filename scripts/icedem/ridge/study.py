@@ -64,8 +64,14 @@ def run_summary(rundir: Path, window) -> dict:
         v = _variables(rundir)
         _, _, pos, _ = rubble.read_tracked(rundir, float(v["dt"]))
         radius = 0.5 * float(v["a"]) * (1 - 2 * np.sqrt(2) * float(v["jitter"]))
-        entry["max_floe_penetration_a"] = float(rubble.floe_penetration(
-            pos, radius, float(v["h"]), float(v["rho_i"]), float(v["rho_w"])).max() / float(v["a"]))
+        h, rho_i, rho_w, a = float(v["h"]), float(v["rho_i"]), float(v["rho_w"]), float(v["a"])
+        passed = rubble.floe_penetration(pos, radius, h, rho_i, rho_w)
+        entry["max_floe_penetration_a"] = float(passed.max() / a)
+        # the same beyond the lip's blunted edge (rubble riding over the lip there passes the
+        # ideal outline without entering the floe's particles)
+        tip = rubble.blunted_lip(0.5 * float(v["rigid_d"]) * a)
+        beyond = rubble.lip_distance(pos, h, rho_i, rho_w) > tip
+        entry["max_floe_penetration_beyond_lip_a"] = float(passed[beyond].max() / a) if beyond.any() else None
     if entry["delta_reached"] >= window[1] - 1e-9:
         entry["mean_F_per_L"], entry["std_F_per_L"] = records.force_statistics(rec["delta"], rec["F_per_L"], window)
         entry["std_F_per_L_smoothed_0.2m"] = records.smoothed_std(rec["delta"], rec["F_per_L"], window)
