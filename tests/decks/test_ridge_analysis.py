@@ -75,6 +75,16 @@ def test_timestep_check_compares_realisations_at_dt_and_dt_over_2(tmp_path):
         study.window_statistics(tmp_path / "short" / "L10_r1", (2.0, 10.0))
 
 
+def test_load_inclination_of_a_sliding_load_on_a_smooth_30_degree_face():
+    mu = 0.6
+    n, t = np.array([0.5, np.sqrt(3) / 2]), np.array([np.sqrt(3) / 2, -0.5])    # face normal into the floe, down-slope
+    load = 1e3 * (n + mu * t)                                                   # normal load and friction on the floe
+    rec = {"F_per_L": np.array([0.0, load[0], 2 * load[0]]), "Fz_per_L": np.array([5.0, load[1], 2 * load[1]])}
+    assert records.load_inclination(rec) == pytest.approx((0.5 + mu * np.sqrt(3) / 2) / (np.sqrt(3) / 2 - mu * 0.5))
+    assert records.load_inclination(rec) == pytest.approx(1.80, abs=0.005)
+    assert np.isnan(records.load_inclination({"F_per_L": np.zeros(3), "Fz_per_L": np.zeros(3)}))
+
+
 def test_resumed_record_supersedes_what_the_interrupted_sitting_wrote_past_its_checkpoint(tmp_path):
     """Sitting 1 wrote steps 0-6 and was killed; its checkpoint was at step 4; sitting 2 starts
     at 4: the record is 0-3 from sitting 1, then 4-8 from sitting 2."""

@@ -76,6 +76,15 @@ def first_contact(record: dict) -> float:
     return float(record["delta"][loaded[0]]) if len(loaded) else float("nan")
 
 
+def load_inclination(record: dict) -> float:
+    """Sum of F/L over sum of Fz/L over the records with a force on the floe: the load's mean
+    inclination. Ice sliding down a smooth 30° face with friction mu loads it with
+    F/Fz = (sin 30° + mu cos 30°)/(cos 30° - mu sin 30°), 1.80 at mu = 0.6; NaN before contact."""
+    loaded = record["F_per_L"] > 0.0
+    vertical = record["Fz_per_L"][loaded].sum()
+    return float(record["F_per_L"][loaded].sum() / vertical) if loaded.any() and vertical != 0.0 else float("nan")
+
+
 def first_peak_ratio(record: dict, span: float = 2.0, later=None):
     """Largest F/L within ``span`` m of ice pushed after first contact, over the mean F/L of the
     ``later`` window (default: from first contact + span to the end). With a true slope the

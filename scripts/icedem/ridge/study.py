@@ -58,6 +58,7 @@ def run_summary(rundir: Path, window) -> dict:
              "deepest_ice_m": float(rec["z_min"].min()),
              "first_contact_delta": records.first_contact(rec),
              "first_peak_over_later_mean": records.first_peak_ratio(rec),
+             "F_over_Fz": records.load_inclination(rec),
              "mean_F_per_L": None, "std_F_per_L": None}
     if list(rundir.glob("ridge.*.lammpstrj")):
         # the front position against the face: the initial sheet's deepest pass of the floe's outline
