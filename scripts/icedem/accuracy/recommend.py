@@ -139,7 +139,11 @@ def markdown(results: list, workdir: Path) -> list:
               "The main scenes' error against run time: the two-floe run's peak force, force at "
               "first failure and force-displacement curve at dt, dt/2, dt/4 and 4, 6, 8 rows "
               "(h = 1.5 m) in [input_decks/two_floe_2d/README.md](../input_decks/two_floe_2d/README.md) "
-              "(error against run time; its study's accuracy.csv). The 3D ridge's distributions "
-              "over realisations at dt and dt/2 are not measured yet (its full study has not "
-              "run: input_decks/ridge_3d/results/README.md).", ""]
+              "(error against run time; its study's accuracy.csv). The 3D ridge's statistics over "
+              "realisations at dt and dt/2 are not measured yet: the tool is built (`python -m "
+              "icedem.ridge timestep`), the dt/2 runs are not "
+              "([input_decks/ridge_3d/results/README.md](../input_decks/ridge_3d/results/README.md)). The two-floe study, the features table and the restitution cases were "
+              "made before a sliding contact's spring was reset to carry the Coulomb force alone "
+              "([pair_ice_contact.md](pair_ice_contact.md), \"Friction\"); the head-on impacts do not "
+              "slide, the others have not been rerun.", ""]
     return lines
