@@ -16,8 +16,10 @@ from __future__ import annotations
 
 import os
 import re
+import shutil
 import subprocess
 import sys
+import tempfile
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -92,6 +94,19 @@ def _command(nprocs, wrapper, base_env):
     return [str(LMP_ICE), "-np", str(nprocs)], dict(base_env)
 
 
+def _own_mpi_session_dir(run_env: dict):
+    """Open MPI 4's mpirun makes its session directory /tmp/ompi.<host>.<uid> at start, and two
+    mpiruns started in the same instant on one node can race for it ("A call to mkdir was
+    unable to create the desired directory ... File exists", a known Open MPI defect; the tests
+    start several at once): each run gets a directory of its own, removed after it, unless the
+    caller chose one. MPICH's mpirun ignores the variable. Returns the directory made, or None."""
+    if "OMPI_MCA_orte_tmpdir_base" in run_env:
+        return None
+    session = tempfile.mkdtemp(prefix="icedem-mpi-")
+    run_env["OMPI_MCA_orte_tmpdir_base"] = session
+    return session
+
+
 def run(deck, workdir, variables: dict | None = None, nprocs: int = 1, *, text: str | None = None,
         timeout: float | None = None, log: str = "log.lammps", check: bool = True, nice: int = 0,
         wrapper: list | None = None, args: list | None = None, cite: str | None = None,
@@ -121,9 +136,14 @@ def run(deck, workdir, variables: dict | None = None, nprocs: int = 1, *, text: 
     cmd += list(args or [])
     if nice:
         cmd = ["nice", "-n", str(nice)] + cmd
+    session = _own_mpi_session_dir(run_env)
     start = time.perf_counter()
-    proc = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, timeout=timeout,
-                          env=run_env)
+    try:
+        proc = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, timeout=timeout,
+                              env=run_env)
+    finally:
+        if session:
+            shutil.rmtree(session, ignore_errors=True)
     wall = time.perf_counter() - start
     log_file = workdir / log
     result = Result(workdir, proc.returncode, log_file.read_text() if log_file.exists() else "",

@@ -1,5 +1,8 @@
 """icedem.deck: the one deck runner of the drivers, the benchmark and the tests."""
 
+import os
+from pathlib import Path
+
 import pytest
 
 from icedem import deck
@@ -47,3 +50,20 @@ def test_failed_run_raises_with_the_error_or_reports_it(tmp_path):
         deck.run("scene", tmp_path / "a", {"dt": 0.01}, text=bad)
     result = deck.run("scene", tmp_path / "b", {"dt": 0.01}, text=bad, check=False)
     assert result.failed and result.returncode != 0
+
+
+def test_each_run_has_its_own_mpi_session_directory(tmp_path):
+    """Open MPI's session directory per run (two mpiruns started at once race for the shared
+    one): the run sees a fresh directory, which is gone after it; a caller's choice is kept."""
+    text = "variable d getenv OMPI_MCA_orte_tmpdir_base\nprint \"session ${d}\"\n"
+    seen = []
+    for _ in range(2):
+        result = deck.run("session", tmp_path, text=text)
+        line = next(x for x in result.log.splitlines() if x.startswith("session "))
+        seen.append(Path(line.split(maxsplit=1)[1]))
+    assert seen[0] != seen[1] and all(p.name.startswith("icedem-mpi-") for p in seen)
+    assert not any(p.exists() for p in seen)
+    mine = tmp_path / "chosen"
+    mine.mkdir()
+    result = deck.run("session", tmp_path, text=text, env=dict(os.environ, OMPI_MCA_orte_tmpdir_base=str(mine)))
+    assert f"session {mine}" in result.log and mine.exists()
