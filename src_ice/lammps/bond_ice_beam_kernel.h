@@ -1,8 +1,9 @@
 /* -*- c++ -*- ----------------------------------------------------------
    IceDEM: bond_style ice/beam, internal: one bond evaluated from its slot
    state (ice_beam_slot.h) through the core beam laws.
-   Used by the force loop (bond_ice_beam_kernel.cpp) and by the per-bond
-   output (bond_ice_beam_slots.cpp); not a public header.
+   Used by the force loop (bond_ice_beam_kernel.cpp), the per-bond output
+   (bond_ice_beam_slots.cpp) and the slot state's step bounds
+   (ice_beam_slot_state.h), in both engines; not a public header.
 ------------------------------------------------------------------------- */
 
 #ifndef ICEDEM_BOND_ICE_BEAM_KERNEL_H

@@ -15,6 +15,7 @@
 #ifndef ICEDEM_ICE_BEAM_SLOT_STATE_H
 #define ICEDEM_ICE_BEAM_SLOT_STATE_H
 
+#include "bond_ice_beam_kernel.h"
 #include "core/beam.h"
 #include "core/beam_stability.h"
 #include "ice_beam_slot.h"
@@ -190,10 +191,9 @@ template <class Tag> class IceBeamSlotState : public IceBeamSlot {
       const int a = first(b, i, j), c = (a == i) ? j : i;
       const double Ia = inertia_factor * b.rmass[a] * b.radius[a] * b.radius[a];
       const double Ic = inertia_factor * b.rmass[c] * b.radius[c] * b.radius[c];
-      const icedem::BeamStiffness k{s[KA], s[KT], s[KDH], s[KOH], s[KDW], s[KOW]};
-      const icedem::BeamDamping d{s[CA], s[CS], s[CR], s[CT]};
-      const double lam = icedem::bond_omega2(k, s[R0], b.rmass[a], b.rmass[c], Ia, Ic, !dim3);
-      const double gam = icedem::bond_damping_rate(d, s[R0], b.rmass[a], b.rmass[c], Ia, Ic, !dim3);
+      const double lam = icedem::bond_omega2(IceBeamKernel::stiffness_of(s), s[R0], b.rmass[a], b.rmass[c], Ia, Ic, !dim3);
+      const double gam =
+          icedem::bond_damping_rate(IceBeamKernel::damping_of(s), s[R0], b.rmass[a], b.rmass[c], Ia, Ic, !dim3);
       for (const int k2 : {i, j}) {
         if (k2 >= b.nlocal) continue;
         w2[2 * k2] += lam;

@@ -185,8 +185,7 @@ TEST(BeamSlotState, StepBoundsSumEachAtomsBonds)
   ASSERT_FALSE(st.map(b, sc.law(), 1, false));
   auto omega2 = [&](int n, int a, int c) {
     const double *s = st.state(b, n);
-    const icedem::BeamStiffness k{s[IceBeamSlot::KA], s[IceBeamSlot::KT], s[IceBeamSlot::KDH],
-                                  s[IceBeamSlot::KOH], s[IceBeamSlot::KDW], s[IceBeamSlot::KOW]};
+    const icedem::BeamStiffness k = LAMMPS_NS::IceBeamKernel::stiffness_of(s);
     const double Ia = 0.4 * sc.rmass[a] * 0.25, Ic = 0.4 * sc.rmass[c] * 0.25;
     return icedem::bond_omega2(k, s[IceBeamSlot::R0], sc.rmass[a], sc.rmass[c], Ia, Ic, false);
   };

@@ -44,13 +44,18 @@ def read_force(rundir: Path) -> dict:
     return {name: data[:, k] for k, name in enumerate(COLUMNS)}
 
 
-def force_statistics(delta, force_per_length, window):
-    """Mean and standard deviation of F/L over the pushed-ice window [lo, hi] (the study: 30-60 m)."""
+def _in_window(delta, force_per_length, window):
+    """The records (δ, F/L) within the pushed-ice window [lo, hi]; at least two, or ValueError."""
     lo, hi = window
     inside = (delta >= lo) & (delta <= hi)
     if inside.sum() < 2:
         raise ValueError(f"fewer than two force records in the window delta = {lo}..{hi} m")
-    values = force_per_length[inside]
+    return delta[inside], force_per_length[inside]
+
+
+def force_statistics(delta, force_per_length, window):
+    """Mean and standard deviation of F/L over the pushed-ice window [lo, hi] (the study: 30-60 m)."""
+    _, values = _in_window(delta, force_per_length, window)
     return float(values.mean()), float(values.std(ddof=1))
 
 
@@ -58,11 +63,7 @@ def smoothed_std(delta, force_per_length, window, width: float = 0.2):
     """Standard deviation over ``window`` of F/L averaged over ``width`` m of push (a running mean
     over the records within ±width/2): the fluctuation slower than the contacts' own, which
     averages over contacts as L^-1/2 on its own (results/README.md)."""
-    lo, hi = window
-    inside = np.nonzero((delta >= lo) & (delta <= hi))[0]
-    if len(inside) < 2:
-        raise ValueError(f"fewer than two force records in the window delta = {lo}..{hi} m")
-    d, f = delta[inside], force_per_length[inside]
+    d, f = _in_window(delta, force_per_length, window)
     csum = np.concatenate([[0.0], np.cumsum(f)])
     left = np.searchsorted(d, d - 0.5 * width, side="left")
     right = np.searchsorted(d, d + 0.5 * width, side="right")
