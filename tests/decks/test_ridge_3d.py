@@ -120,3 +120,55 @@ def test_rows_are_fed_in_and_bonded(tiny_runs):
     added = [int(line.split()[1]) for line in log.splitlines() if line.startswith("Added") and "bonds" in line]
     assert len(added) == 2                  # the build, then one feed
     assert added[1] >= 2 * 5                # 10 new particles (2 per row, 5 rows), >= 1 bond each
+
+
+def test_energy_budget_closes_by_mechanism(tiny_runs):
+    """W_push + E_fed = dE_kin + dE_elastic + dE_pot + D_total at every record, on 1 and 2 ranks,
+    within 1e-3 of the energy put in (the two-floe deck's whole-push tolerance; measured 3.5e-5,
+    the rectangle rule of the push's work and the sliding contacts re-set at each chunk's
+    setup). The feed brings in what fed rows carry (kinetic energy of the push speed, floating
+    at rest), every mechanism dissipates, and the ridge gains potential energy."""
+    _, serial, parallel = tiny_runs
+    budgets = []
+    for run in (serial, parallel):
+        budget = ridge.energy_budget(ridge.read_energy(run), TINY_L)
+        assert budget["sittings"] == 1 and budget["delta_reached"] == pytest.approx(3.2)
+        assert budget["max_residual_over_input"] <= 1e-3
+        terms = budget["per_metre_J_per_m"]
+        for name in ("D_contact_damping", "D_contact_tangential", "D_crushing", "D_bond_damping",
+                     "D_broken_bonds", "D_drag", "dE_pot"):
+            assert terms[name] > 0.0, name
+        budgets.append(terms)
+    # one feed of 10 particles (5 rows across the ridge, 2 deep), floating at rest relative to
+    # the sheet: their kinetic energy at v = 0.16 m/s, 10 m v^2/2 per 4 m of ridge, m = rho_i h a
+    # L_y/rows as the deck spreads the rows between the side ice (23.1 J/m; measured 23.5, the
+    # new bonds and contacts settling)
+    dy, y0 = 0.5 * np.sqrt(3) * A, (0.5 + 0.05) * A + 0.01 * A
+    rows = round((TINY_L - 2 * y0) / dy) + 1
+    mass = 920.0 * A * A * ((rows - 1) * dy + 2 * y0) / rows
+    assert budgets[0]["E_fed"] == pytest.approx(10 * 0.5 * mass * 0.16 ** 2 / TINY_L, rel=0.05)
+    # the push's work agrees between rank counts as the records do: to round-off through the
+    # first failures, then apart by the chaos of the later ones (measured: 5e-5 at 1.5 m, 21 %
+    # at 3.2 m, where the mean F/L differs by 27 %)
+    (d1, w1), (d2, w2) = (ridge.records.chained(ridge.read_energy(run), "W_push") for run in (serial, parallel))
+    assert np.array_equal(d1, d2)
+    early = d1 <= 1.5
+    assert np.max(np.abs(w1[early] - w2[early])) <= 1e-3 * w1[early][-1]
+
+
+def test_resumed_energy_budget_chains_over_sittings(tmp_path_factory, tiny_runs):
+    """A run stopped at δ = 1.6 m and resumed: each sitting's budget closes, and the push's work
+    chained over the two sittings is the uninterrupted run's to 1e-9 up to δ = 1.9 m (the
+    records agree to round-off there)."""
+    _, serial, _ = tiny_runs
+    rundir = tmp_path_factory.mktemp("resumed_energy") / "run"
+    ridge.run_one(rundir, TINY_L, "tiny", extra={"delta_stop": 1.6})
+    ridge.run_one(rundir, TINY_L, "tiny", extra={"delta_stop": 1.9})
+    sittings = ridge.read_energy(rundir)
+    assert len(sittings) == 2
+    assert ridge.energy_budget(sittings, TINY_L)["max_residual_over_input"] <= 1e-3
+    delta, work = ridge.records.chained(sittings, "W_push")
+    full_delta, full_work = ridge.records.chained(ridge.read_energy(serial), "W_push")
+    upto = full_delta <= 1.9 + 1e-9
+    assert np.array_equal(delta, full_delta[upto])
+    assert np.max(np.abs(work - full_work[upto])) <= 1e-9 * full_work[upto][-1]

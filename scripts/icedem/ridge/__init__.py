@@ -8,15 +8,16 @@ fails, the ridge's geometry, and how rubble particles come to rest and move agai
 
 * :mod:`icedem.ridge.runs`: one run, fresh or resumed from its restart file; the study's
   realisations; where each run stands.
-* :mod:`icedem.ridge.records`: force records and their statistics.
+* :mod:`icedem.ridge.records`: force and energy records, their statistics and the energy budget.
 * :mod:`icedem.ridge.rubble`: rest and reactivation, and ridge geometry, from unwrapped dumps.
 * :mod:`icedem.ridge.study`: the analysis of all runs (``analyse``): statistics, tables, figures.
 """
 
-from icedem.ridge.records import first_contact, first_peak_ratio, force_statistics, read_force
+from icedem.ridge.records import (energy_budget, first_contact, first_peak_ratio, force_statistics,
+                                  read_energy, read_force)
 from icedem.ridge.runs import (DECK, REALISATIONS, SIZES, DeckParams, checkpoint, run_dir, run_one,
                                seed_of, status, variables_for)
 
-__all__ = ["DECK", "REALISATIONS", "SIZES", "DeckParams", "checkpoint", "first_contact",
-           "first_peak_ratio", "force_statistics", "read_force", "run_dir", "run_one", "seed_of",
+__all__ = ["DECK", "REALISATIONS", "SIZES", "DeckParams", "checkpoint", "energy_budget",
+           "first_contact", "first_peak_ratio", "force_statistics", "read_energy", "read_force", "run_dir", "run_one", "seed_of",
            "status", "variables_for"]
