@@ -157,6 +157,35 @@ def test_rest_and_reactivation_counted_exactly(tmp_path):
     assert (rest["tracked"], rest["came_to_rest"], rest["long_trajectories"], rest["reactivated"]) == (1, 1, 1, 0)
 
 
+def test_persistent_rest_switches_only_after_n_snapshots():
+    """A state holds from the first snapshot of a run of n; shorter runs are not a change."""
+    slow = np.array([0, 1, 0, 1, 1, 1, 0, 0, 1, 0, 0, 0, 1], dtype=bool)
+    assert rubble.persistent_rest(slow, 1).tolist() == slow.tolist()
+    assert rubble.persistent_rest(slow, 3).astype(int).tolist() == [0, 0, 0, 1, 1, 1, 1, 1, 1, 0, 0, 0, 0]
+    assert not rubble.persistent_rest(slow, 4).any()
+
+
+def test_rest_persistence_ignores_jostling():
+    """Snapshots every 0.1 m of push. Particle 1 moves with a single slow snapshot every 5th
+    (a jostling one passing near zero speed): with persistence 1 it rests and reactivates 40
+    times, with 3 it never rests. Particle 2 rests from frame 10 and is kicked for 2 snapshots
+    at frames 50 and 120, and moves for good from frame 160: with persistence 3 one cycle."""
+    nframes = 201
+    delta = 0.1 * np.arange(nframes)
+    speed = np.full((nframes, 2), 0.16)
+    speed[::5, 0] = 0.0
+    speed[10:160, 1] = 0.0
+    speed[[50, 51, 120, 121], 1] = 0.05
+    pos = np.zeros((nframes, 2, 3))
+    pos[:, 1, 0] = -1.0
+    literal = rubble.rest_and_reactivation(delta, pos, speed, persist=1)
+    assert literal["table"][0][3] == 40 and literal["table"][1][3] == 3
+    held = rubble.rest_and_reactivation(delta, pos, speed, persist=3)
+    assert np.isnan(held["table"][0][1])
+    assert held["table"][1][1] == pytest.approx(1.0) and held["table"][1][3] == 1
+    assert (held["came_to_rest"], held["reactivated"], held["persist"]) == (1, 1, 3)
+
+
 def test_blunted_lip_is_where_a_sphere_touches_both_faces_of_the_wedge():
     """A sphere of radius r on the bisector of the floe's 30° lip, r / sin 15° from the edge,
     lies inside the wedge touching the top and the face (its centre r inside: the outline
@@ -189,7 +218,7 @@ def test_rubble_is_what_broke_or_left_the_level_sheet():
 def test_pile_geometry_and_potential_energy():
     """A pile across a 10 m ridge: level ice (columns at the floating height) from x = -10 to 0,
     and a block of rubble at x = 0-4 m reaching 1.5 m up (top) and 4 m down (bottom). Known sail
-    height, keel depth and width, cross-sections and porosity; the potential energy equals the
+    height, keel depth and width, cross-sections, packing porosity and ice volume fraction; the potential energy equals the
     integral of the net vertical force (weight minus column buoyancy) from floating."""
     h, rho_i, rho_w, a, L = 0.95, 920.0, 1010.0, 0.95, 10.0
     r = 0.4
@@ -209,7 +238,9 @@ def test_pile_geometry_and_potential_energy():
     assert geo["sail_area"] == pytest.approx(4.0 * (1.5 - top_level))
     assert geo["keel_area"] == pytest.approx(4.0 * (bottom_level + 4.0))
     n_block = len(block)
-    assert geo["porosity"] == pytest.approx(1 - n_block * m / rho_i / (4.0 * 5.5 * L))
+    envelope = 4.0 * 5.5 * L
+    assert geo["ice_volume_fraction"] == pytest.approx(n_block * m / rho_i / envelope)
+    assert geo["packing_porosity"] == pytest.approx(1 - n_block * 4 / 3 * np.pi * r ** 3 / envelope)
     # potential energy: 0 at floating, and the integral of the net force elsewhere
     area = m / (rho_i * h)
     for z in (-3.0, -0.6, 0.2, 1.2):
@@ -235,6 +266,17 @@ def test_committed_statistics_are_those_of_the_committed_records():
             assert run["std_F_per_L"] == pytest.approx(std, rel=1e-9)
             assert run["std_F_per_L_smoothed_0.2m"] == pytest.approx(
                 records.smoothed_std(rec["delta"], rec["F_per_L"], run["window"]), rel=1e-9)
+        if "rest" in run:
+            # the rest and reactivation counts from the committed per-particle table
+            table = np.loadtxt(RESULTS / f"rest_{run['run']}.txt", ndmin=2)
+            rested = np.isfinite(table[:, 1])
+            long_enough = rested & (table[:, 2] >= 10.0)
+            reactivated = long_enough & (table[:, 3] > 0)
+            rest = run["rest"]
+            assert (rest["tracked"], rest["came_to_rest"], rest["long_trajectories"], rest["reactivated"]) == (
+                len(table), rested.sum(), long_enough.sum(), reactivated.sum())
+            assert rest["reactivated_fraction"] == pytest.approx(reactivated.sum() / long_enough.sum(), rel=1e-12)
+            assert rest["cycles_mean"] == pytest.approx(table[long_enough, 3].mean(), rel=1e-12)
     for entry in summary["per_L"]:
         done = [r for r in summary["runs"] if r["L"] == entry["L"] and r.get("mean_F_per_L") is not None]
         assert entry["complete"] == len(done)

@@ -8,6 +8,12 @@ trajectories with δ >= 10 m of ice pushed after rest count. It is reactivated w
 faster than 0.001 m/s again after its first rest; every such start after a rest is one
 rest/reactivation cycle. d/δ_max is taken in the ridge's width (x, W), depth (z, D) and length
 (y, L) directions, δ_max the ice pushed from the first rest to the end.
+
+Sampled snapshots need a persistence: rubble that jostles passes near zero speed between
+snapshots, so a single snapshot at v_p <= 0.001 m/s makes nearly every particle "rest" and
+"reactivate" many times. With ``persist`` = n a particle's state changes only after n
+consecutive snapshots of the other kind (n snapshots at or below the rest speed to come to
+rest, n above it to move again); n = 1 is the study's criterion applied to each snapshot.
 """
 
 from __future__ import annotations
@@ -71,9 +77,31 @@ def rubble_mask(positions, ids, broken_ids, h):
     return moved | np.isin(ids, np.asarray(broken_ids, dtype=ids.dtype))
 
 
+def persistent_rest(slow, persist=1):
+    """Rest state of one particle per snapshot from ``slow`` [frames] (speed at or below the rest
+    speed), switching only after ``persist`` consecutive snapshots of the other kind; the state
+    holds from the first snapshot of that run (so ``persist`` = 1 returns ``slow``). A particle
+    starts moving."""
+    state = np.zeros(len(slow), dtype=bool)
+    current, run_start, run = False, 0, 0
+    for k, is_slow in enumerate(slow):
+        if is_slow != current:
+            if run == 0:
+                run_start = k
+            run += 1
+            if run >= persist:
+                current, run = is_slow, 0
+                state[run_start:k + 1] = current
+                continue
+        else:
+            run = 0
+        state[k] = current
+    return state
+
+
 def rest_and_reactivation(delta, positions, speeds, track_length=TRACK_LENGTH,
                           rest_speed=REST_SPEED, min_trajectory=MIN_TRAJECTORY, bin_width=0.01,
-                          among=None):
+                          among=None, persist=1):
     """The study's rest and reactivation statistics from frames at ice pushed ``delta`` [frames]
     of the tracked particles' unwrapped ``positions`` [frames, atoms, 3] and ``speeds``;
     ``among`` (a mask over the atoms, e.g. :func:`rubble_mask`) restricts them to those atoms.
@@ -81,14 +109,15 @@ def rest_and_reactivation(delta, positions, speeds, track_length=TRACK_LENGTH,
     Returns counts (tracked, came to rest, with a long enough trajectory, reactivated), the
     reactivated fraction (of the particles that came to rest with a long enough trajectory, as
     the study counts its 642 of 1200), cycles per particle, d/δ_max per direction and their
-    histograms (bin ``bin_width``), and a per-particle table."""
+    histograms (bin ``bin_width``), and a per-particle table. ``persist``: snapshots a state
+    must last before it counts (:func:`persistent_rest`)."""
     x0 = positions[0, :, 0]
     front = x0 >= x0.max() - track_length
     tracked = np.nonzero(front if among is None else front & among)[0]
     at_rest = speeds[:, tracked] <= rest_speed
     table = []
     for col, atom in enumerate(tracked):
-        rest = at_rest[:, col]
+        rest = persistent_rest(at_rest[:, col], persist)
         if not rest.any():
             table.append((atom, np.nan, 0.0, 0, np.nan, np.nan, np.nan))
             continue
@@ -115,6 +144,7 @@ def rest_and_reactivation(delta, positions, speeds, track_length=TRACK_LENGTH,
         "reactivated": int(reactivated.sum()),
         "reactivated_fraction": float(reactivated.sum() / long_enough.sum()) if long_enough.any() else float("nan"),
         "cycles_mean": float(counted[:, 3].mean()) if len(counted) else float("nan"),
+        "persist": int(persist),
         "histograms": hist,
         "table_columns": ["index", "delta_rest", "pushed_after_rest", "cycles", "dW", "dD", "dL"],
         "table": table,
@@ -147,8 +177,13 @@ def geometry(positions, radius, mass, length, h, rho_i, rho_w, bin_width, x_rang
     than h/2, the keel where the bottom is below the level bottom by more than h/2. Returns the
     sail height (highest top), keel depth (deepest bottom), keel width (x extent of keel bins),
     sail and keel cross-sections (m²: the area above the level top and below the level bottom),
-    and the macro-porosity of the ridge bins: 1 - ice volume / envelope volume, the ice volume
-    being the plate volume m/rho_i of each particle there.
+    and two measures of how densely the ridge bins hold ice. The packing porosity is
+    1 - (volume of the particles' spheres) / (envelope volume). The ice volume fraction is the ice
+    the particles carry, m/rho_i each (a plate cell a² √3/2 × h of the sheet), over the envelope.
+    A sphere of diameter ~a holds π a/(3√3 h) of its cell's ice (0.60 at a = h), so the rubble
+    packs more ice into its envelope than blocks of that ice could: the ice volume fraction can
+    exceed 1, and 1 minus it, the macro-porosity as a ridge survey defines it, is not a property
+    of this model's rubble.
     """
     x, z = positions[:, 0], positions[:, 2]
     if x_range is not None:
@@ -168,6 +203,7 @@ def geometry(positions, radius, mass, length, h, rho_i, rho_w, bin_width, x_rang
     keel = filled & (bottom < bottom_level - 0.5 * h)
     ridge = sail | keel
     ice_volume = np.bincount(index, weights=mass / rho_i, minlength=nb)
+    sphere_volume = np.bincount(index, weights=4.0 / 3.0 * np.pi * radius ** 3, minlength=nb)
     envelope = (top - bottom) * bin_width * length
     return {
         "sail_height": float((z + radius).max()),
@@ -175,7 +211,8 @@ def geometry(positions, radius, mass, length, h, rho_i, rho_w, bin_width, x_rang
         "keel_width": float(keel.sum() * bin_width),
         "sail_area": float(((top - top_level)[sail]).sum() * bin_width),
         "keel_area": float(((bottom_level - bottom)[keel]).sum() * bin_width),
-        "porosity": float(1.0 - ice_volume[ridge].sum() / envelope[ridge].sum()) if ridge.any() else float("nan"),
+        "packing_porosity": float(1.0 - sphere_volume[ridge].sum() / envelope[ridge].sum()) if ridge.any() else float("nan"),
+        "ice_volume_fraction": float(ice_volume[ridge].sum() / envelope[ridge].sum()) if ridge.any() else float("nan"),
         "profile": {"x": (0.5 * (edges[1:] + edges[:-1]))[filled].tolist(),
                     "top": top[filled].tolist(), "bottom": bottom[filled].tolist()},
     }

@@ -73,34 +73,50 @@ def run_summary(rundir: Path, window) -> dict:
         tip = rubble.blunted_lip(0.5 * float(v["rigid_d"]) * a)
         beyond = rubble.lip_distance(pos, h, rho_i, rho_w) > tip
         entry["max_floe_penetration_beyond_lip_a"] = float(passed[beyond].max() / a) if beyond.any() else None
+    if (rundir / "ridge_energy.txt").exists():
+        entry["energy"] = records.energy_budget(records.read_energy(rundir), _length(rundir))
     if entry["delta_reached"] >= window[1] - 1e-9:
         entry["mean_F_per_L"], entry["std_F_per_L"] = records.force_statistics(rec["delta"], rec["F_per_L"], window)
         entry["std_F_per_L_smoothed_0.2m"] = records.smoothed_std(rec["delta"], rec["F_per_L"], window)
     return entry
 
 
+REST_PERSIST = 5                      # snapshots a rest or a motion must last (the tables' value)
+PERSIST_SCAN = (1, 2, 3, 5, 10, 20)   # the reactivated fraction's dependence on it
+
+
 def rest_summary(rundir: Path, out: Path) -> dict | None:
-    """Rest and reactivation of a run's tracked particles; the per-particle table goes to ``out``."""
+    """Rest and reactivation of a run's tracked particles at ``REST_PERSIST`` snapshots (the
+    per-particle table goes to ``out``), the same restricted to rubble, and the counts against
+    the persistence over ``PERSIST_SCAN`` (in snapshots and in seconds)."""
     var = _meta(rundir)["variables"]
     if not list(rundir.glob("ridge.*.lammpstrj")):
         return None
     steps, ids, pos, speed = rubble.read_tracked(rundir, float(var["dt"]))
     delta = float(var["v"]) * float(var["dt"]) * steps
-    rest = rubble.rest_and_reactivation(delta, pos, speed)
+    rest = rubble.rest_and_reactivation(delta, pos, speed, persist=REST_PERSIST)
     table = rest.pop("table")
     table[:, 0] = ids[table[:, 0].astype(int)]
-    np.savetxt(out, table, fmt="%.6g", header=" ".join(["id"] + rest.pop("table_columns")[1:]))
+    np.savetxt(out, table, fmt="%.6g", header=" ".join(["id"] + rest.pop("table_columns")[1:])
+               + f" (persistence {REST_PERSIST} snapshots)")
     # the same restricted to rubble (a push shorter than the study's leaves intact level ice
     # among the particles at rest)
-    broken = breaks(rundir)[:, :2].ravel()
-    only = rubble.rest_and_reactivation(delta, pos, speed,
-                                        among=rubble.rubble_mask(pos, ids, broken, float(var["h"])))
-    rest["rubble_only"] = {k: v for k, v in only.items() if k not in ("table", "table_columns", "histograms")}
+    among = rubble.rubble_mask(pos, ids, breaks(rundir)[:, :2].ravel(), float(var["h"]))
+    counts = ("tracked", "came_to_rest", "long_trajectories", "reactivated", "reactivated_fraction", "cycles_mean")
+    only = rubble.rest_and_reactivation(delta, pos, speed, among=among, persist=REST_PERSIST)
+    rest["rubble_only"] = {k: only[k] for k in counts}
+    snapshot_s = float(steps[1] - steps[0]) * float(var["dt"]) if len(steps) > 1 else float("nan")
+    rest["snapshot_s"] = snapshot_s
+    rest["by_persistence"] = []
+    for n in PERSIST_SCAN:
+        scan = rubble.rest_and_reactivation(delta, pos, speed, persist=n)
+        rest["by_persistence"].append({"persist": n, "persist_s": n * snapshot_s, **{k: scan[k] for k in counts}})
     return rest
 
 
 def geometry_series(rundir: Path) -> list:
-    """Ridge geometry of every snapshot ridge_geo.<step>.lammpstrj (x from 10 m before the rigid floe)."""
+    """Ridge geometry of every snapshot ridge_geo.<step>.lammpstrj, over all the ice (the keel
+    reaches 17 m in front of the rigid floe by δ = 60 m at L = 10 m)."""
     from icedem.analysis.readers import universe
 
     var = _variables(rundir)
@@ -113,8 +129,7 @@ def geometry_series(rundir: Path) -> list:
             u = universe(path, timestep=float(var["dt"]))
         ts = u.trajectory[0]
         geo = rubble.geometry(ts.positions.astype(float), ts.data["radius"], ts.data["mass"],
-                              _length(rundir), h, float(var["rho_i"]), float(var["rho_w"]), a,
-                              x_range=(-10.0, np.inf))
+                              _length(rundir), h, float(var["rho_i"]), float(var["rho_w"]), a)
         geo.pop("profile")
         geo["delta"] = float(var["v"]) * ts.time
         out.append(geo)
@@ -171,6 +186,7 @@ def analyse(root: Path, window=(30.0, 60.0), figures: Path | None = None) -> dic
     with_rest = [e for e in entries if "_hist" in e]
     if with_rest:
         plot_rest_histograms(with_rest, figures / "ridge_rest_displacement.png")
+        plot_rest_persistence(with_rest, figures / "ridge_rest_persistence.png")
     for e in entries:
         e.pop("_hist", None)
     (figures / "summary.json").write_text(json.dumps(summary, indent=1))
@@ -222,6 +238,28 @@ def plot_rest_histograms(entries, path: Path) -> None:
             ax.stairs(counts, edges)
             ax.set_xlabel(f"d_{key}/δ_max")
         row[0].set_ylabel(f"{e['run']}: particles")
+    save_figure(fig, path, dpi=120)
+
+
+def plot_rest_persistence(entries, path: Path) -> None:
+    """The reactivated fraction and the rest cycles per particle against how long a rest or a
+    motion must last to count, one line per run, with the study's about one half."""
+    plt = pyplot()
+    fig, (left, right) = plt.subplots(1, 2, figsize=(9, 3.2))
+    for e in entries:
+        scan = e["rest"]["by_persistence"]
+        seconds = [row["persist_s"] for row in scan]
+        left.plot(seconds, [row["reactivated_fraction"] for row in scan], "o-", label=e["run"])
+        right.plot(seconds, [row["cycles_mean"] for row in scan], "o-", label=e["run"])
+    left.axhline(0.5, color="k", lw=0.8, ls="--", label="the study: about half")
+    left.set_ylabel("reactivated fraction")
+    right.set_ylabel("rest cycles per particle")
+    right.set_yscale("symlog", linthresh=1.0)
+    for ax in (left, right):
+        ax.set_xscale("log")
+        ax.set_xlabel("a rest or a motion lasts at least (s)")
+        ax.grid(alpha=0.3)
+    left.legend(fontsize=7)
     save_figure(fig, path, dpi=120)
 
 
