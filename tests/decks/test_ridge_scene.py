@@ -145,6 +145,23 @@ def test_default_beam_width_gives_the_plates_bending_stiffness():
     assert D_lattice / lattice.plate_stiffness(E, nu, h) == pytest.approx(1.0, abs=1e-3)
 
 
+@pytest.mark.parametrize("h", [0.5, 1.5])
+def test_a_thickness_scales_the_lattice_and_its_step(h):
+    """The thickness series' deck: a = h, dt/a and W/a as at the deck's 0.95 m (so every
+    stability limit sqrt(m/k) keeps its ratio to dt), and the plate's D at the new h to 1e-3."""
+    base, params = runs.DeckParams(), runs.DeckParams.for_thickness(h)
+    assert (params.h, params.a) == (h, h)
+    assert params.dt / params.a == pytest.approx(base.dt / base.a, rel=1e-12)
+    W = params.section_width()
+    assert W / params.a == pytest.approx(base.section_width() / base.a, rel=1e-6)
+    G = params.E / (2 * (1 + params.nu))
+    EI, GJ = params.E * W * h**3 / 12, G * lattice.rect_torsion_constant(W, h)
+    D_lattice = 2 / (math.sqrt(3) * h) * (9 / 8 * EI + 3 / 8 * GJ)
+    assert D_lattice / lattice.plate_stiffness(params.E, params.nu, h) == pytest.approx(1.0, abs=1e-3)
+    with pytest.raises(ValueError, match="thickness must be positive"):
+        runs.DeckParams.for_thickness(0.0)
+
+
 @pytest.mark.parametrize("variables, message", [
     (dict(L=0.0), "h, a, L and sheet_len must be positive"),
     (dict(L=-3.0), "h, a, L and sheet_len must be positive"),

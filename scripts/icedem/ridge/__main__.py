@@ -2,6 +2,7 @@
 
     python -m icedem.ridge study --size full --lengths 10 --realisations 2 --nice 10
     python -m icedem.ridge study --size full --lengths 10 --only 2     # one realisation, e.g. beside another
+    python -m icedem.ridge study --size full --lengths 10 --only 1 --thickness 1.5 --set delta_stop 20
     python -m icedem.ridge status input_decks/ridge_3d/results/runs
     python -m icedem.ridge analyse input_decks/ridge_3d/results/runs --window 30 60
     python -m icedem.ridge timestep --window 2 8      # runs/ at dt against runs_half_dt/ at dt/2
@@ -25,6 +26,13 @@ RESULTS = env.ROOT / "input_decks" / "ridge_3d" / "results"
 
 
 def _study(args) -> int:
+    params, extra = None, {}
+    if args.thickness:
+        # the uneven edge keeps its size in thicknesses (the deck's defaults: amplitude h,
+        # correlation length 3 h)
+        params = runs.DeckParams.for_thickness(args.thickness)
+        extra = {"edge_amp": args.thickness, "edge_corr": 3.0 * args.thickness}
+    extra.update(dict(args.set))
     for length in args.lengths:
         count = args.realisations or runs.REALISATIONS.get(length, 2)
         for r in ([args.only] if args.only else range(1, count + 1)):
@@ -38,7 +46,7 @@ def _study(args) -> int:
                   f"size {args.size}, {'resuming from ' + cp.name if cp else 'fresh'}; progress: "
                   f"tail -f {rundir}/log.*.lammps", flush=True)
             started = time.time()
-            runs.run_one(rundir, length, args.size, r, args.np, extra=dict(args.set), nice=args.nice)
+            runs.run_one(rundir, length, args.size, r, args.np, params=params, extra=extra, nice=args.nice)
             print(f"ridge_3d: {rundir.name} done in {time.time() - started:.0f} s, delta = "
                   f"{runs.delta_reached(rundir):g} m", flush=True)
     return 0
@@ -69,6 +77,9 @@ def main(argv=None) -> int:
     study.add_argument("--nice", type=int, default=10, help="nice level of the runs (-, default 10)")
     study.add_argument("--out", type=Path, default=RESULTS / "runs",
                        help="directory of the runs, one per L and realisation (default results/runs)")
+    study.add_argument("--thickness", type=float, default=0.0, metavar="H",
+                       help="ice thickness (m; default the deck's 0.95): the spacing a = H, the "
+                            "step dt and the edge profile scaled with it, W from the plate's D")
     study.add_argument("--set", nargs=2, action="append", default=[], metavar=("VAR", "VALUE"),
                        help="override a deck variable, e.g. --set mu_r 0.2")
     st = sub.add_parser("status", help="where each run stands (delta reached, wall time, ETA)")
@@ -95,6 +106,8 @@ def main(argv=None) -> int:
             parser.error("ridge lengths must be positive")
         if args.only < 0:
             parser.error(f"--only takes a realisation number from 1, got {args.only}")
+        if args.thickness < 0:
+            parser.error(f"--thickness must be positive, got {args.thickness}")
         return _study(args)
     if args.command == "status":
         return _status(args)

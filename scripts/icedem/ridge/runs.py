@@ -50,6 +50,18 @@ class DeckParams:
     v: float = 0.16
     dt: float = 5e-5
 
+    @classmethod
+    def for_thickness(cls, h: float) -> "DeckParams":
+        """The deck at another ice thickness h: the spacing a = h (Table 1: the beams' mean
+        length is h), and the step scaled with the spacing, dt = 5e-5 s h / 0.95 m: a particle's
+        mass goes as a² h and its bond and contact stiffnesses as E h (the plate's D makes W ∝ a),
+        so the lattice's stability limits sqrt(m/k) go as a, and the deck's margin to them is
+        kept."""
+        if h <= 0:
+            raise ValueError(f"the ice thickness must be positive, got {h}")
+        base = cls()
+        return cls(h=h, a=h, dt=base.dt * h / base.h)
+
     def section_width(self) -> float:
         """Beam width W that gives the hexagonal sheet the plate's bending stiffness (icedem.lattice)."""
         return lattice.sheet("hexagonal", 3, 4, self.a, self.h, self.E, self.nu).width
