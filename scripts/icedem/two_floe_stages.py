@@ -4,16 +4,19 @@
 dumps (``-var nframes N``: dump.lammpstrj and bonds.dump). Each frame gets one stage, the first
 rule that holds, in this order (h the thickness, n the rows, N the particles):
 
-* ``rubble``     more than 10 % of the particles lie in blocks of fewer than 2 n particles
-                 (pieces smaller than about one thickness square);
+* ``rubble``     more than 10 % of the particles lie in pieces smaller than one thickness
+                 square h × h;
 * ``ridging``    no rubble, but the ice within 2 h of the meeting point spans more than 2.5 h
                  vertically (a sail and keel of blocks);
-* ``rafting``    a block of at least 2 n particles of one floe has its centre beyond the other
-                 floe's front and lies wholly above or below that floe's intact part;
+* ``rafting``    a block of at least one thickness square of one floe has its centre beyond the
+                 other floe's front and lies wholly above or below that floe's intact part;
 * ``flexural cracking``  bonds have broken (cracks), none of the above;
 * ``elastic``    no bond has broken.
 
-The blocks are the connected components of the intact bonds (bonds.dump, every frame).
+The blocks are the connected components of the intact bonds (bonds.dump, every frame). Sizes
+are areas, so the labels do not depend on the resolution: the deck's lattice (rows h/n apart,
+spacing 2h/(√3 n), ``two_floe.lattice``) holds √3 n²/2 particles per h × h
+(:func:`square_particles`).
 """
 
 from __future__ import annotations
@@ -55,10 +58,17 @@ def blocks(natoms: int, ids: np.ndarray, bonds: np.ndarray) -> np.ndarray:
     return connected_components(graph, directed=False)[1]
 
 
+def square_particles(n: int) -> float:
+    """Particles of the n-row lattice in one thickness square h × h: h² over the area per
+    particle, (h/n) × 2h/(√3 n)."""
+    return np.sqrt(3.0) / 2.0 * n * n
+
+
 def classify(frame: dict, labels: np.ndarray, h: float, n: int) -> str:
     xy, mol, brk = frame["xy"], frame["mol"], frame["v_brk"]
     sizes = np.bincount(labels)
-    small = sizes[labels] < 2 * n
+    square = square_particles(n)
+    small = sizes[labels] < square
     if small.mean() > 0.10:
         return "rubble"
     x_meet = 0.5 * (np.percentile(xy[mol == 1, 0], 99) + np.percentile(xy[mol == 2, 0], 1))
@@ -73,7 +83,7 @@ def classify(frame: dict, labels: np.ndarray, h: float, n: int) -> str:
         lo, hi = xy[intact, 1].min(), xy[intact, 1].max()
         for lab in np.unique(labels[mol == m]):
             sel = (labels == lab) & (mol == m)
-            if sel.sum() < 2 * n:
+            if sel.sum() < square:
                 continue
             cx = xy[sel, 0].mean()
             beyond = cx > front if other == 2 else cx < front
@@ -98,7 +108,7 @@ def stages(workdir) -> list:
         sizes = np.bincount(labels)
         out.append({"step": f["step"], "stage": classify(f, labels, h, n),
                     "largest_block": float(sizes.max() / len(labels)),
-                    "small_blocks": float((sizes[labels] < 2 * n).mean()),
+                    "small_blocks": float((sizes[labels] < square_particles(n)).mean()),
                     "nbroken_particles": int((f["v_brk"] > 0).sum())})
     return out
 

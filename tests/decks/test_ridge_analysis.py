@@ -288,6 +288,29 @@ def test_committed_statistics_are_those_of_the_committed_records():
                 assert entry["spread_of_means"] == pytest.approx(np.std(means, ddof=1), rel=1e-9)
 
 
+def test_thickness_series_fits_the_power_law_of_known_means(tmp_path):
+    """Runs at three thicknesses whose F/L over the window is 2 kN/m (h/1 m)^1.5 (one run at two
+    of them, two runs about that mean at the third): the per-h means and the fitted exponent and
+    prefactor are those of the law."""
+    from icedem.ridge import study
+
+    delta = np.linspace(0.0, 20.0, 201)
+    runs = {}
+    for h in (0.5, 0.95, 1.5):
+        mean = 2000.0 * h ** 1.5
+        offsets = (-0.1, 0.1) if h == 0.95 else (0.0,)
+        for k, off in enumerate(offsets):
+            force = mean * (1 + off) + 100.0 * np.sin(2 * np.pi * delta)   # whole periods: no mean
+            write_run(tmp_path / f"h{h}", f"L10_r{k + 1}", delta, force, np.zeros_like(delta), -np.ones_like(delta))
+        runs[h] = sorted((tmp_path / f"h{h}").iterdir())
+    series = study.thickness_series(runs, (10.0, 20.0))
+    for row in series["thicknesses"]:
+        assert row["mean_F_per_L"] == pytest.approx(2000.0 * row["h"] ** 1.5, rel=1e-9)
+    assert series["exponent"] == pytest.approx(1.5, abs=1e-9)
+    assert series["prefactor_N_per_m_at_1m"] == pytest.approx(2000.0, rel=1e-9)
+    assert [len(r["runs"]) for r in series["thicknesses"]] == [1, 2, 1]
+
+
 def test_committed_time_step_check_is_that_of_the_committed_records():
     """results/timestep_check.json (dt against dt/2) recomputed from the committed records."""
     from icedem.ridge import study

@@ -45,3 +45,15 @@ def test_a_block_pushed_over_the_other_floe_is_rafting():
     f["xy"][left, 0] += 0.6 * width
     labels = two_floe_stages.blocks(len(f["ids"]), f["ids"], bonds)
     assert two_floe_stages.classify(f, labels, 1.0, 3) == "rafting"
+
+
+def test_a_thickness_square_holds_the_same_ice_at_every_resolution():
+    """The rubble and rafting threshold is an area: the lattice of n rows holds
+    square_particles(n) particles in h × h, so a block of that many has the area h² at 3, 4 and
+    8 rows (counted on the deck's own lattice, a window h long through the thickness)."""
+    for n in (3, 4, 8):
+        xy, mol, _, _ = two_floe.lattice({"h": 1.0, "nlayers": n, "Lell": 2.0})
+        x = xy[mol == 1, 0]
+        lo = x.min() + 0.3 * (x.max() - x.min())
+        inside = ((x >= lo) & (x < lo + 1.0)).sum()
+        assert abs(inside - two_floe_stages.square_particles(n)) <= 0.5 * n   # a window cuts rows

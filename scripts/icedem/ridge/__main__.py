@@ -5,7 +5,7 @@
     python -m icedem.ridge study --size full --lengths 10 --only 1 --thickness 1.5 --set delta_stop 20
     python -m icedem.ridge status input_decks/ridge_3d/results/runs
     python -m icedem.ridge analyse input_decks/ridge_3d/results/runs --window 30 60
-    python -m icedem.ridge timestep --window 2 8      # runs/ at dt against runs_half_dt/ at dt/2
+    python -m icedem.ridge timestep --window 5 20     # runs/ at dt against runs_half_dt/ at dt/2
 
 ``study`` runs one process at a time, each realisation to its δ, and is safe to stop: called
 again it continues every run from its newest restart file. ``--only R`` runs realisation R
@@ -96,8 +96,8 @@ def main(argv=None) -> int:
                     help="directory of the runs at the deck's dt (default results/runs)")
     ts.add_argument("fine", type=Path, nargs="?", default=RESULTS / "runs_half_dt",
                     help="directory of the same realisations at dt/2 (default results/runs_half_dt)")
-    ts.add_argument("--window", type=float, nargs=2, default=(2.0, 8.0), metavar=("LO", "HI"),
-                    help="window of ice pushed (m; default 2 8)")
+    ts.add_argument("--window", type=float, nargs=2, default=(5.0, 20.0), metavar=("LO", "HI"),
+                    help="window of ice pushed (m; default 5 20: from a formed ridge to the check's δ = 20 m)")
     ts.add_argument("--out", type=Path, default=RESULTS / "timestep_check.json",
                     help="where the table goes (JSON; default results/timestep_check.json)")
     args = parser.parse_args(argv)

@@ -314,6 +314,23 @@ def timestep_check(coarse_root: Path, fine_root: Path, window) -> dict:
     return out
 
 
+def thickness_series(runs_by_h: dict, window) -> dict:
+    """The mean ridging force against the ice thickness: ``runs_by_h`` maps h (m) to the run
+    directories at that h; per h the window statistics of each run (:func:`window_statistics`)
+    and their mean, and the free power law mean F/L = A h^b fitted to the per-h means by least
+    squares in log-log (b and A; with three thicknesses there are no useful intervals)."""
+    rows = []
+    for h in sorted(runs_by_h):
+        stats = [window_statistics(Path(d), window) for d in runs_by_h[h]]
+        rows.append({"h": float(h), "runs": [Path(d).name for d in runs_by_h[h]], "statistics": stats,
+                     "mean_F_per_L": float(np.mean([st["mean_F_per_L"] for st in stats]))})
+    out = {"window": list(window), "thicknesses": rows}
+    if len(rows) > 1:
+        b, log_a = np.polyfit(np.log([r["h"] for r in rows]), np.log([r["mean_F_per_L"] for r in rows]), 1)
+        out.update(exponent=float(b), prefactor_N_per_m_at_1m=float(np.exp(log_a)))
+    return out
+
+
 def feed_check(whole: Path, fed: Path, window) -> dict:
     """The force record of a run fed in at the far end against that of the whole sheet: the
     largest difference before the first break (relative to the largest force), and the mean and
