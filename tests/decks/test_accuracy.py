@@ -113,3 +113,21 @@ def test_every_left_out_term_edits_the_deck():
     for term in features.TERMS:
         variant = features.variant_text(term)
         assert variant != full or term.variables, term.name
+
+
+def test_the_ridge_time_step_table_is_rendered_from_its_check(tmp_path):
+    """docs/accuracy.md's ridge rows come from timestep_check.json: each statistic's means, its
+    relative change and its change over the spread; without the file it says so."""
+    missing = recommend.ridge_timestep_lines(tmp_path / "none.json")
+    assert len(missing) == 1 and "not measured" in missing[0]
+    check = {"window": [5.0, 20.0], "runs": ["L10_r1", "L10_r2"], "statistics": {
+        "mean_F_per_L": {"dt": {"mean": 4000.0}, "dt/2": {"mean": 4200.0}, "change": 200.0,
+                         "relative_change": 0.05, "change_over_spread": 0.4},
+        "broken_bonds": {"dt": {"mean": 800.0}, "dt/2": {"mean": 800.0}, "change": 0.0,
+                         "relative_change": 0.0, "change_over_spread": None}}}
+    path = tmp_path / "timestep_check.json"
+    path.write_text(json.dumps(check))
+    lines = recommend.ridge_timestep_lines(path)
+    assert "δ = 5–20 m" in lines[0] and "L10_r1, L10_r2" in lines[0]
+    assert "| mean_F_per_L | 4000 | 4200 | +5.0% | +0.40 |" in lines
+    assert "| broken_bonds | 800 | 800 | +0.0% | – |" in lines
