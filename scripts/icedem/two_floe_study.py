@@ -41,8 +41,6 @@ from icedem.analysis import record as recmod
 
 THICKNESSES = [0.5, 1.0, 1.5, 2.0, 2.5, 3.0]
 RESOLUTIONS = [4, 6, 8]
-#: the finest resolution only at these thicknesses (its cost, README.md "Cost")
-FINEST_AT = [0.5, 1.5, 3.0]
 #: the study's push: 0.15 h at 0.1 m/s after a 1 s ramp (the peak comes at < 0.06 h), 40 frames
 STUDY = {"dpush": 0.15, "nframes": 40, "nout": 50}
 #: the floating-beam test: one floe 6 flexural lengths long, h = 2 m, centre deflection 0.02 h
@@ -139,8 +137,8 @@ def curve(rec: dict, h: float, dpush: float) -> dict:
 
 
 def grid():
-    """(h, nlayers) of the study: every h at 4 and 6 rows, the finest at FINEST_AT."""
-    return [(h, n) for n in RESOLUTIONS for h in THICKNESSES if n < max(RESOLUTIONS) or h in FINEST_AT]
+    """(h, nlayers) of the study: every h at every resolution."""
+    return [(h, n) for n in RESOLUTIONS for h in THICKNESSES]
 
 
 def run_order():
