@@ -4,6 +4,7 @@
 ------------------------------------------------------------------------- */
 
 #include "fix_ice_guard.h"
+#include "intact_bond.h"
 
 #include "core/constants.h"
 
@@ -378,13 +379,9 @@ void FixIceGuard::check_lost()
 bool FixIceGuard::is_bonded(int i, int j) const
 {
   if (atom->molecular != Atom::MOLECULAR || !atom->num_bond) return false;
-  const tagint ti = atom->tag[i], tj = atom->tag[j];
-  for (int m = 0; m < atom->num_bond[i]; m++)
-    if (atom->bond_atom[i][m] == tj && atom->bond_type[i][m] > 0) return true;
-  if (j < atom->nlocal)
-    for (int m = 0; m < atom->num_bond[j]; m++)
-      if (atom->bond_atom[j][m] == ti && atom->bond_type[j][m] > 0) return true;
-  return false;
+  const int *nb = atom->num_bond;
+  if (lists_intact_bond(i, atom->tag[j], nb, atom->bond_type, atom->bond_atom)) return true;
+  return j < atom->nlocal && lists_intact_bond(j, atom->tag[i], nb, atom->bond_type, atom->bond_atom);
 }
 
 // Every listed pair of the watched styles that overlaps by more than its bound, unless an intact

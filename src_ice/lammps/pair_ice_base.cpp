@@ -4,6 +4,7 @@
 ------------------------------------------------------------------------- */
 
 #include "pair_ice_base.h"
+#include "intact_bond.h"
 
 #include "contact_history.h"
 #include "fix_ice_energy.h"
@@ -333,16 +334,6 @@ void PairIceBase::watch_time_step()
   if (dtcheck && update->dt != dt_checked) check_time_step();
 }
 
-bool PairIceBase::bonded(int i, int j, const int *num_bond, int *const *bond_type,
-                            tagint *const *bond_atom, const tagint *tag)
-{
-  const tagint tj = tag[j];
-  const int nb = num_bond[i];
-  for (int m = 0; m < nb; m++)
-    if (bond_atom[i][m] == tj && bond_type[i][m] > 0) return true;
-  return false;
-}
-
 // the dashpots see atom->v and atom->omega, except at the setup of a run that continues the last
 // evaluation, where they see the velocities of that evaluation (fix_ice_velocities.h)
 void PairIceBase::prepare_velocities()
@@ -359,7 +350,7 @@ bool PairIceBase::single_in_contact(int i, int j, double rsq, double &fforce)
   const double radsum = atom->radius[i] + atom->radius[j];
   if (rsq >= radsum * radsum) return false;
   return !(skip_bonded && i < atom->nlocal &&
-           bonded(i, j, atom->num_bond, atom->bond_type, atom->bond_atom, atom->tag));
+           lists_intact_bond(i, atom->tag[j], atom->num_bond, atom->bond_type, atom->bond_atom));
 }
 
 void PairIceBase::write_restart(FILE *fp)

@@ -118,8 +118,6 @@ class PairIceBase : public Pair {
                                      // nonzero value exempts a contact from the bound (-1: none)
   int parse_common_keyword(int narg, char **arg, int iarg);
   void parse_coeff_values(int narg, char **arg, const char *strength_name, double values[5]);
-  static bool bonded(int i, int j, const int *num_bond, int *const *bond_type,
-                     tagint *const *bond_atom, const tagint *tag);
   // one touching pair as the contact loop hands it to a style's law: local indices, the lower-ID
   // atom a and the other b, |x_i - x_j|^2, d = x_a - x_b, the history rows of both owners (hj:
   // none for a ghost j)

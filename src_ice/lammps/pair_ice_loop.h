@@ -16,6 +16,7 @@
 
 #include "contact_history.h"
 #include "fix_ice_energy.h"
+#include "intact_bond.h"
 
 #include "atom.h"
 #include "force.h"
@@ -92,7 +93,7 @@ ICEDEM_HOT bool PairIceBase::excluded(int i, int j, int jentry) const
 {
   const int sb = (jentry >> SBBITS) & 3;
   if (sb && force->special_lj[sb] == 0.0) return true;
-  return skip_bonded && bonded(i, j, atom->num_bond, atom->bond_type, atom->bond_atom, atom->tag);
+  return skip_bonded && lists_intact_bond(i, atom->tag[j], atom->num_bond, atom->bond_type, atom->bond_atom);
 }
 
 // the touching pair (i, j) seen from its lower-ID atom a, so that every owner does the same
