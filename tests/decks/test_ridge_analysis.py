@@ -324,3 +324,19 @@ def test_committed_time_step_check_is_that_of_the_committed_records():
     for key, row in table["statistics"].items():
         for label in ("dt", "dt/2"):
             assert again["statistics"][key][label]["values"] == pytest.approx(row[label]["values"], rel=1e-12)
+
+
+def test_committed_energy_budgets_are_those_of_the_committed_records():
+    """results/runs_half_dt/summary.json's energy budgets recomputed from the committed energy
+    records, and each closes to 1e-4 of the energy put in (measured 7-8e-6)."""
+    path = RESULTS / "runs_half_dt" / "summary.json"
+    if not path.exists():
+        pytest.skip("no committed dt/2 runs")
+    runs = [r for r in json.loads(path.read_text())["runs"] if "energy" in r]
+    assert runs, "the dt/2 runs have energy records"
+    for run in runs:
+        again = records.energy_budget(records.read_energy(RESULTS / "runs_half_dt" / run["run"]),
+                                      run["energy"]["length_m"])
+        assert again["max_residual_over_input"] <= 1e-4
+        for term, value in run["energy"]["per_metre_J_per_m"].items():
+            assert again["per_metre_J_per_m"][term] == pytest.approx(value, rel=1e-9, abs=1e-9)

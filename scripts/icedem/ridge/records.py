@@ -165,5 +165,6 @@ def energy_budget(sittings, length) -> dict:
     stored = totals["dE_kin"] + totals["dE_elastic"] + totals["dE_pot"]
     totals["residual"] = totals["W_push"] + totals["E_fed"] - stored - totals["D_total"]
     return {"sittings": len(sittings), "max_residual_over_input": max(residuals),
-            "per_sitting_max_residual_over_input": residuals, "per_metre_J_per_m": totals,
+            "per_sitting_max_residual_over_input": residuals, "length_m": float(length),
+            "per_metre_J_per_m": totals,
             "delta_reached": float(sittings[-1]["delta"][-1])}
