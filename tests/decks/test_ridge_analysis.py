@@ -340,3 +340,19 @@ def test_committed_energy_budgets_are_those_of_the_committed_records():
         assert again["max_residual_over_input"] <= 1e-4
         for term, value in run["energy"]["per_metre_J_per_m"].items():
             assert again["per_metre_J_per_m"][term] == pytest.approx(value, rel=1e-9, abs=1e-9)
+
+
+def test_committed_thickness_series_is_that_of_the_committed_records():
+    """results/thickness/thickness_series.json recomputed from the committed force records."""
+    from icedem.ridge import study
+
+    path = RESULTS / "thickness" / "thickness_series.json"
+    if not path.exists():
+        pytest.skip("no committed thickness series")
+    table = json.loads(path.read_text())
+    roots = {0.95: RESULTS / "runs", 1.5: RESULTS / "thickness" / "h1.5"}
+    by_h = {row["h"]: [roots[row["h"]] / name for name in row["runs"]] for row in table["thicknesses"]}
+    again = study.thickness_series(by_h, tuple(table["window"]))
+    for mine, theirs in zip(again["thicknesses"], table["thicknesses"]):
+        assert mine["mean_F_per_L"] == pytest.approx(theirs["mean_F_per_L"], rel=1e-12)
+    assert again["exponent"] == pytest.approx(table["exponent"], rel=1e-12)

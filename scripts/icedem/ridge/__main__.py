@@ -6,6 +6,7 @@
     python -m icedem.ridge status input_decks/ridge_3d/results/runs
     python -m icedem.ridge analyse input_decks/ridge_3d/results/runs --window 30 60
     python -m icedem.ridge timestep --window 5 20     # runs/ at dt against runs_half_dt/ at dt/2
+    python -m icedem.ridge thickness 0.95=results/runs 1.5=results/thickness/h1.5   # F/L against h
 
 ``study`` runs one process at a time, each realisation to its δ, and is safe to stop: called
 again it continues every run from its newest restart file. ``--only R`` runs realisation R
@@ -100,6 +101,13 @@ def main(argv=None) -> int:
                     help="window of ice pushed (m; default 5 20: from a formed ridge to the check's δ = 20 m)")
     ts.add_argument("--out", type=Path, default=RESULTS / "timestep_check.json",
                     help="where the table goes (JSON; default results/timestep_check.json)")
+    th = sub.add_parser("thickness", help="the mean ridging force against the ice thickness")
+    th.add_argument("runs", nargs="+", metavar="H=DIR",
+                    help="a thickness (m) and a directory of its runs (every */run.json under it)")
+    th.add_argument("--window", type=float, nargs=2, default=(10.0, 20.0), metavar=("LO", "HI"),
+                    help="window of ice pushed (m; default 10 20, the series' delta = 20 m)")
+    th.add_argument("--out", type=Path, default=RESULTS / "thickness" / "thickness_series.json",
+                    help="where the table goes (JSON; default results/thickness/thickness_series.json)")
     args = parser.parse_args(argv)
     if args.command == "study":
         if any(length <= 0 for length in args.lengths):
@@ -120,6 +128,25 @@ def main(argv=None) -> int:
         for key, row in table["statistics"].items():
             print(f"{key}: dt {row['dt']['mean']:.4g}, dt/2 {row['dt/2']['mean']:.4g} "
                   f"(change {row['change']:+.3g}, {row['change_over_spread'] or float('nan'):+.2f} spreads)")
+        print(f"wrote {args.out}")
+        return 0
+    if args.command == "thickness":
+        import json
+
+        from icedem.ridge import study as study_analysis
+        by_h = {}
+        for item in args.runs:
+            h, _, root = item.partition("=")
+            if not root:
+                parser.error(f"thickness runs are given as H=DIR, got {item!r}")
+            by_h.setdefault(float(h), []).extend(sorted(p.parent for p in Path(root).glob("*/run.json")))
+        table = study_analysis.thickness_series(by_h, tuple(args.window))
+        args.out.parent.mkdir(parents=True, exist_ok=True)
+        args.out.write_text(json.dumps(table, indent=1))
+        for row in table["thicknesses"]:
+            print(f"h = {row['h']:g} m: mean F/L {row['mean_F_per_L'] / 1e3:.3f} kN/m over {len(row['runs'])} run(s)")
+        if "exponent" in table:
+            print(f"mean F/L = {table['prefactor_N_per_m_at_1m'] / 1e3:.3g} kN/m (h/1 m)^{table['exponent']:.3f}")
         print(f"wrote {args.out}")
         return 0
     from icedem.ridge import study as study_analysis
