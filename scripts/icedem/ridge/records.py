@@ -129,9 +129,7 @@ def first_peak_ratio(record: dict, span: float = 2.0, later=None):
     return float(first / rest.mean()) if len(rest) and rest.mean() > 0 else float("nan")
 
 
-BUDGET_TERMS = ("W_push", "E_fed", "dE_kin", "dE_elastic", "dE_pot", "D_contact_damping",
-                "D_contact_tangential", "D_crushing", "D_bond_damping", "D_broken_bonds", "D_drag",
-                "D_total")
+BUDGET_TERMS = ENERGY_COLUMNS[2:]      # every energy column after step and delta
 
 
 def chained(sittings, column):

@@ -168,7 +168,7 @@ def column_potential(z, mass, h, rho_i, rho_w, g=9.81):
     return u
 
 
-def geometry(positions, radius, mass, length, h, rho_i, rho_w, bin_width, x_range=None):
+def geometry(positions, radius, mass, length, h, rho_i, rho_w, bin_width):
     """Ridge geometry from particle positions against the water line (z = 0), per metre of ridge.
 
     In bins of x (width ``bin_width``) across the whole length: the top (max z + r) and bottom
@@ -186,9 +186,6 @@ def geometry(positions, radius, mass, length, h, rho_i, rho_w, bin_width, x_rang
     of this model's rubble.
     """
     x, z = positions[:, 0], positions[:, 2]
-    if x_range is not None:
-        inside = (x >= x_range[0]) & (x <= x_range[1])
-        x, z, radius, mass = x[inside], z[inside], radius[inside], mass[inside]
     top_level = h * (1.0 - rho_i / rho_w)
     bottom_level = -h * rho_i / rho_w
     edges = np.arange(x.min(), x.max() + bin_width, bin_width)

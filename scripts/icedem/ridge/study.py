@@ -109,7 +109,7 @@ def rest_summary(rundir: Path, out: Path) -> dict | None:
     rest["snapshot_s"] = snapshot_s
     rest["by_persistence"] = []
     for n in PERSIST_SCAN:
-        scan = rubble.rest_and_reactivation(delta, pos, speed, persist=n)
+        scan = rest if n == REST_PERSIST else rubble.rest_and_reactivation(delta, pos, speed, persist=n)
         rest["by_persistence"].append({"persist": n, "persist_s": n * snapshot_s, **{k: scan[k] for k in counts}})
     return rest
 
