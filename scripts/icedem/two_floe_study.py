@@ -1,6 +1,6 @@
 """Resolution study of the two-floe deck: bending stiffness, cost, convergence, mechanism.
 
-``python -m icedem.two_floe_study {beam,runs,checks,report} --out DIR`` (README.md of
+``python -m icedem.two_floe_study {beam,runs,checks,damping,report} --out DIR`` (README.md of
 input_decks/two_floe_2d, "Resolution study", gives the commands that made results/study):
 
 * ``beam``    the floating-beam point load (``-var load beam``) at every resolution: the
@@ -13,11 +13,13 @@ input_decks/two_floe_2d, "Resolution study", gives the commands that made result
               are not committed: it needs the runs made here);
 * ``checks``  the convergence checks at one thickness: dt/2, dt/4, push speed/2, floes twice as
               long;
+* ``damping`` the damping ratios zeta_b and zeta_c halved and doubled at that thickness
+              (:data:`DAMPING`), for the accuracy table;
 * ``report``  the table (``study.csv``), the per-resolution power-law fits with 95 % intervals
               (``fits.json``), the tolerance verdicts and the figures, from the runs in DIR; and
               the accuracy table (``accuracy.csv``): the error of the peak force and of the
               force-displacement curve (L2) against the finest run, at dt, dt/2, dt/4 and at
-              4, 6 and 8 rows, beside each run's wall time.
+              4, 6 and 8 rows, and against the deck's damping, beside each run's wall time.
 
 The tolerances are fixed here, before any run (:data:`TOLERANCE`).
 """
@@ -50,6 +52,11 @@ BEAM = {"load": "beam", "Lell": 6.0, "h": 2.0, "tsettle": 3.0}
 CHECK_H, CHECK_N = 1.5, 4
 CHECKS = {"dt/2": {"dtfactor": 0.25}, "dt/4": {"dtfactor": 0.125}, "speed/2": {"vpush": 0.05},
           "length x2": {"Lell": 6.0}}
+#: the damping ratios, numerical choices with no field value (the deck's zeta_b 0.1, zeta_c
+#: 0.3), halved and doubled at the checks' thickness and resolution: what each costs in the
+#: forces, reported beside the accuracy series, not a convergence check
+DAMPING = {"zeta_b/2": {"zeta_b": 0.05}, "zeta_b x2": {"zeta_b": 0.2},
+           "zeta_c/2": {"zeta_c": 0.15}, "zeta_c x2": {"zeta_c": 0.6}}
 #: stated before the runs: the largest relative change of the peak force each check allows
 TOLERANCE = {"resolution": 0.05, "dt/2": 0.05, "dt/4": 0.05, "speed/2": 0.05, "length x2": 0.05}
 #: the cost probe: thicknesses, and the push of each timed run (no ramp, 2e-3 h: a few hundred
@@ -212,12 +219,17 @@ def cmd_runs(out: Path, log=print, rows=None):
             cmd_checks(out, log)
 
 
-def cmd_checks(out: Path, log=print):
+def _tag(name: str) -> str:
+    return "_" + name.replace("/", "").replace(" ", "")
+
+
+def cmd_checks(out: Path, log=print, checks=CHECKS):
+    """The runs at CHECK_H and CHECK_N rows with each setting of ``checks`` changed (default
+    the convergence checks; DAMPING for the damping series)."""
     run_case(dict(STUDY, h=CHECK_H, nlayers=CHECK_N), case_dir(out, CHECK_H, CHECK_N), log)
-    for name, change in CHECKS.items():
-        tag = "_" + name.replace("/", "").replace(" ", "")
+    for name, change in checks.items():
         log(f"check {name} at h = {CHECK_H:g} m, {CHECK_N} rows")
-        run_case(dict(STUDY, h=CHECK_H, nlayers=CHECK_N, **change), case_dir(out, CHECK_H, CHECK_N, tag), log)
+        run_case(dict(STUDY, h=CHECK_H, nlayers=CHECK_N, **change), case_dir(out, CHECK_H, CHECK_N, _tag(name)), log)
 
 
 _STEP_LINE = r"two_floe_2d: critical step .* dt ([-+.0-9eE]+) s, (\d+) steps"
@@ -310,7 +322,7 @@ def checks_table(out: Path) -> list:
     f0 = b["F_peak"]
     rows = []
     for name in CHECKS:
-        f = case_dir(out, CHECK_H, CHECK_N, "_" + name.replace("/", "").replace(" ", "")) / "result.json"
+        f = case_dir(out, CHECK_H, CHECK_N, _tag(name)) / "result.json"
         if f.exists():
             r = json.loads(f.read_text())
             fp = r["F_peak"]
@@ -329,12 +341,16 @@ def _result(out: Path, h: float, n: int, tag: str = ""):
 def accuracy_rows(out: Path) -> list:
     """Error against the finest run, at CHECK_H: the time-step series at CHECK_N rows (dt,
     dt/2, dt/4; reference dt/4) and the resolution series at the deck's dt (4, 6, 8 rows;
-    reference the finest run). Errors of the peak force, and of the force-displacement curve
-    in the L2 norm relative to the reference curve's, on the result.json curves."""
+    reference the finest run); and the damping series at CHECK_N rows (DAMPING), whose
+    "error" is the change from the deck's damping ratios, the reference. Errors of the peak
+    force, and of the force-displacement curve in the L2 norm relative to the reference
+    curve's, on the result.json curves."""
     series = [("time step", [(f"dt ({CHECK_N} rows)", CHECK_N, ""),
                              (f"dt/2 ({CHECK_N} rows)", CHECK_N, "_dt2"),
                              (f"dt/4 ({CHECK_N} rows)", CHECK_N, "_dt4")]),
-              ("resolution", [(f"{n} rows (dt)", n, "") for n in RESOLUTIONS])]
+              ("resolution", [(f"{n} rows (dt)", n, "") for n in RESOLUTIONS]),
+              ("damping", [(f"{name} ({CHECK_N} rows)", CHECK_N, _tag(name)) for name in DAMPING]
+               + [(f"deck's damping ({CHECK_N} rows)", CHECK_N, "")])]
     rows = []
     for name, cases in series:
         found = [(label, n, r) for label, n, tag in cases
@@ -374,7 +390,7 @@ def plot_accuracy(rows, path):
 
     plt = pyplot()
     fig, ax = plt.subplots(figsize=(6.0, 4.2))
-    for name, marker in (("time step", "o"), ("resolution", "s")):
+    for name, marker in (("time step", "o"), ("resolution", "s"), ("damping", "^")):
         at = [r for r in rows if r["series"] == name and r["setting"] != r["reference"]]
         for key, fill in (("err_peak", "none"), ("err_first", "none"), ("err_L2", None)):
             pts = [(r["wall_s"], r[key], r["setting"]) for r in at if r[key] > 0]
@@ -515,7 +531,7 @@ def plot_strength(rows, fits, path):
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(prog="python -m icedem.two_floe_study",
                                      description=__doc__.split("\n\n")[0])
-    parser.add_argument("command", choices=["beam", "cost", "runs", "checks", "report", "cracks"])
+    parser.add_argument("command", choices=["beam", "cost", "runs", "checks", "damping", "report", "cracks"])
     parser.add_argument("--out", default="demo_output/two_floe_study", help="output directory")
     parser.add_argument("--rows", type=int, nargs="+",
                         help="runs: only these resolutions (rows through the thickness)")
@@ -527,7 +543,7 @@ def main(argv=None) -> int:
         cmd_runs(out, log, args.rows)
     else:
         {"beam": cmd_beam, "cost": cmd_cost, "checks": cmd_checks, "report": cmd_report,
-         "cracks": cmd_cracks}[args.command](out, log)
+         "damping": lambda o, lg: cmd_checks(o, lg, DAMPING), "cracks": cmd_cracks}[args.command](out, log)
     return 0
 
 

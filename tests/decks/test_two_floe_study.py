@@ -73,17 +73,24 @@ def test_every_committed_run_stays_below_the_overlap_bound_and_is_long_enough(co
 def test_accuracy_table_recomputed_from_the_committed_curves():
     """accuracy.csv: each run's peak-force error and the L2 error of its force-displacement
     curve against the series' finest run, recomputed from the curves kept in result.json;
-    the reference's own errors are zero, and each row carries its run's wall time."""
+    the reference's own errors are zero, and each row carries its run's wall time. The damping
+    series is against the deck's damping ratios (its last row, the 4-row run at dt)."""
     with open(STUDY / "accuracy.csv") as fh:
         rows = list(csv.DictReader(fh))
-    tags = {"dt": "", "dt/2": "_dt2", "dt/4": "_dt4"}
-    assert {r["series"] for r in rows} <= {"time step", "resolution"}
+    tags = {"dt": "", "dt/2": "_dt2", "dt/4": "_dt4", "deck's": "",
+            **{name: "_" + name.replace("/", "").replace(" ", "") for name in two_floe_study.DAMPING}}
+    assert {r["series"] for r in rows} <= {"time step", "resolution", "damping"}
     for r in rows:
         n = int(r["nlayers"])
-        tag = tags[r["setting"].split()[0]] if r["series"] == "time step" else ""
+        if r["series"] == "resolution":
+            tag, ref_n, ref_tag = "", int(r["reference"].split()[0]), ""
+        else:
+            # "dt/2 (4 rows)", "zeta_b x2 (4 rows)", "deck's damping (4 rows)": the setting before " ("
+            setting, ref_setting = r["setting"].split(" (")[0], r["reference"].split(" (")[0]
+            tag = tags[setting] if setting in tags else tags[setting.split()[0]]
+            ref_tag = tags[ref_setting] if ref_setting in tags else tags[ref_setting.split()[0]]
+            ref_n = int(r["reference"].split(" (")[1].split()[0])
         ref = r["reference"]
-        ref_n = int(ref.split()[1].strip("(")) if r["series"] == "time step" else int(ref.split()[0])
-        ref_tag = tags[ref.split()[0]] if r["series"] == "time step" else ""
         run = json.loads((two_floe_study.case_dir(STUDY, float(r["h"]), n, tag) / "result.json").read_text())
         refrun = json.loads((two_floe_study.case_dir(STUDY, float(r["h"]), ref_n, ref_tag)
                              / "result.json").read_text())

@@ -52,7 +52,8 @@ DECKS = {
         "4 rows: 12 %); the peak force is not converged at any affordable resolution "
         "(input_decks/two_floe_2d/README.md, error against run time)",
         "bonds 0.1, contacts 0.3: numerical, to damp lattice ringing without changing the "
-        "quasi-static push"),
+        "quasi-static push; halving or doubling either moves the force at first failure by "
+        "at most 0.4 % (the peak by 6-21 %, as any perturbation of its break sequence does)"),
     "ridge_3d": DeckAdvice(
         ("bonds", "contacts", "heave"), 0.3, 0.05,
         "its force statistics are compared between ridge lengths to a few per cent",
@@ -164,8 +165,8 @@ def markdown(results: list, workdir: Path) -> list:
               "(accuracy/features.md) (`python -m icedem.accuracy.features`, the ridge at its "
               "tiny size).", "",
               "The main scenes' error against run time: the two-floe run's peak force, force at "
-              "first failure and force-displacement curve at dt, dt/2, dt/4 and 4, 6, 8 rows "
-              "(h = 1.5 m) in [input_decks/two_floe_2d/README.md](../input_decks/two_floe_2d/README.md) "
+              "first failure and force-displacement curve at dt, dt/2, dt/4, at 4, 6, 8 rows "
+              "and with its damping ratios halved and doubled (h = 1.5 m) in [input_decks/two_floe_2d/README.md](../input_decks/two_floe_2d/README.md) "
               "(error against run time; its study's accuracy.csv).", ""]
     lines += ridge_timestep_lines() + [""]
     lines += ["The restitution cases are head-on impacts: no contact slides in them, so the "
