@@ -1,6 +1,6 @@
 """Resolution study of the two-floe deck: bending stiffness, cost, convergence, mechanism.
 
-``python -m icedem.two_floe_study {beam,runs,checks,damping,report} --out DIR`` (README.md of
+``python -m icedem.two_floe_study {beam,runs,checks,damping,fixed-size,report} --out DIR`` (README.md of
 input_decks/two_floe_2d, "Resolution study", gives the commands that made results/study):
 
 * ``beam``    the floating-beam point load (``-var load beam``) at every resolution: the
@@ -15,6 +15,9 @@ input_decks/two_floe_2d, "Resolution study", gives the commands that made result
               long;
 * ``damping`` the damping ratios zeta_b and zeta_c halved and doubled at that thickness
               (:data:`DAMPING`), for the accuracy table;
+* ``fixed-size`` the runs beside the grid that hold the particle size fixed as h varies
+              (:data:`FIXED_SIZE_EXTRA`); ``report`` fits F_first and F_peak against h at
+              each fixed size (``fixed_size.json``, ``fixed_size.md``);
 * ``report``  the table (``study.csv``), the per-resolution power-law fits with 95 % intervals
               (``fits.json``), the tolerance verdicts and the figures, from the runs in DIR; and
               the accuracy table (``accuracy.csv``): the error of the peak force and of the
@@ -57,6 +60,11 @@ CHECKS = {"dt/2": {"dtfactor": 0.25}, "dt/4": {"dtfactor": 0.125}, "speed/2": {"
 #: forces, reported beside the accuracy series, not a convergence check
 DAMPING = {"zeta_b/2": {"zeta_b": 0.05}, "zeta_b x2": {"zeta_b": 0.2},
            "zeta_c/2": {"zeta_c": 0.15}, "zeta_c x2": {"zeta_c": 0.6}}
+#: runs beside the grid that hold the particle size fixed as h varies, its row spacing
+#: s = h / rows (the diameter is 2s/sqrt 3; with the grid's runs: s = 0.125 m at h = 0.5, 0.75,
+#: 1 m; 0.25 m at 1, 1.5, 2, 3 m; 0.375 m at 1.5, 2.25, 3 m): whether a size effect appears
+#: when the lattice has a length of its own
+FIXED_SIZE_EXTRA = [(0.75, 6), (2.25, 6), (3.0, 12)]
 #: stated before the runs: the largest relative change of the peak force each check allows
 TOLERANCE = {"resolution": 0.05, "dt/2": 0.05, "dt/4": 0.05, "speed/2": 0.05, "length x2": 0.05}
 #: the cost probe: thicknesses, and the push of each timed run (no ramp, 2e-3 h: a few hundred
@@ -230,6 +238,53 @@ def cmd_checks(out: Path, log=print, checks=CHECKS):
     for name, change in checks.items():
         log(f"check {name} at h = {CHECK_H:g} m, {CHECK_N} rows")
         run_case(dict(STUDY, h=CHECK_H, nlayers=CHECK_N, **change), case_dir(out, CHECK_H, CHECK_N, _tag(name)), log)
+
+
+def cmd_fixed_size(out: Path, log=print):
+    for h, n in FIXED_SIZE_EXTRA:
+        log(f"fixed particle size: h = {h:g} m, {n} rows (row spacing {h / n:g} m)")
+        run_case(dict(STUDY, h=h, nlayers=n), case_dir(out, h, n), log)
+
+
+def fixed_size_series(out: Path) -> list:
+    """The study's push runs (the grid's and FIXED_SIZE_EXTRA, untagged) grouped by particle
+    size, the row spacing s = h / rows; for each s with three or more thicknesses, the power
+    laws of F_first and F_peak against h (power_fit). At a fixed number of rows the lattice is
+    self-similar in h; at a fixed s it is not, so a size effect of the lattice's own length
+    would show here."""
+    runs = {}
+    for f in Path(out).glob("n*/h*/result.json"):
+        name = f.parent.name[1:]
+        try:
+            h = float(name)
+        except ValueError:
+            continue          # a check's run (h1.5_dt2, ...)
+        r = json.loads(f.read_text())
+        if r.get("F_first") is None:
+            continue
+        n = int(f.parent.parent.name[1:])
+        runs.setdefault(round(h / n, 9), []).append({"h": h, "nlayers": n, "F_first": r["F_first"],
+                                                     "F_peak": r["F_peak"]})
+    series = []
+    for spacing in sorted(runs):
+        pts = sorted(runs[spacing], key=lambda p: p["h"])
+        if len(pts) < 3:
+            continue
+        hs = [p["h"] for p in pts]
+        series.append({"row_spacing": spacing, "runs": pts, "fit_first": power_fit(hs, [p["F_first"] for p in pts]),
+                       "fit_peak": power_fit(hs, [p["F_peak"] for p in pts])})
+    return series
+
+
+def fixed_size_markdown(series) -> str:
+    lines = ["| row spacing s = h / rows (m) | h (m): rows | F_first exponent [95 %] | F_peak exponent [95 %] |",
+             "|---|---|---|---|"]
+    for s in series:
+        runs = ", ".join(f"{p['h']:g}: {p['nlayers']}" for p in s["runs"])
+        ff, fp = s["fit_first"], s["fit_peak"]
+        lines.append(f"| {s['row_spacing']:g} | {runs} | {ff['exponent']:.2f} [{ff['exponent_lo']:.2f}, {ff['exponent_hi']:.2f}] | "
+                     f"{fp['exponent']:.2f} [{fp['exponent_lo']:.2f}, {fp['exponent_hi']:.2f}] |")
+    return "\n".join(lines) + "\n"
 
 
 _STEP_LINE = r"two_floe_2d: critical step .* dt ([-+.0-9eE]+) s, (\d+) steps"
@@ -445,6 +500,13 @@ def cmd_report(out: Path, log=print) -> dict:
     (out / "fits.json").write_text(json.dumps(doc, indent=2) + "\n")
     plot_strength(rows, fits, out / "strength_resolution.png")
     (out / "table.md").write_text(markdown(rows, doc))
+    fixed = fixed_size_series(out)
+    if fixed:
+        (out / "fixed_size.json").write_text(json.dumps(fixed, indent=2) + "\n")
+        (out / "fixed_size.md").write_text(fixed_size_markdown(fixed))
+        for s in fixed:
+            log(f"row spacing {s['row_spacing']:g} m: F_first exponent {s['fit_first']['exponent']:.2f}, "
+                f"F_peak exponent {s['fit_peak']['exponent']:.2f}")
     acc = accuracy_rows(out)
     if acc:
         write_csv(out / "accuracy.csv", acc, ACCURACY_KEYS)
@@ -531,7 +593,8 @@ def plot_strength(rows, fits, path):
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(prog="python -m icedem.two_floe_study",
                                      description=__doc__.split("\n\n")[0])
-    parser.add_argument("command", choices=["beam", "cost", "runs", "checks", "damping", "report", "cracks"])
+    parser.add_argument("command", choices=["beam", "cost", "runs", "checks", "damping", "fixed-size",
+                                            "report", "cracks"])
     parser.add_argument("--out", default="demo_output/two_floe_study", help="output directory")
     parser.add_argument("--rows", type=int, nargs="+",
                         help="runs: only these resolutions (rows through the thickness)")
@@ -543,7 +606,8 @@ def main(argv=None) -> int:
         cmd_runs(out, log, args.rows)
     else:
         {"beam": cmd_beam, "cost": cmd_cost, "checks": cmd_checks, "report": cmd_report,
-         "damping": lambda o, lg: cmd_checks(o, lg, DAMPING), "cracks": cmd_cracks}[args.command](out, log)
+         "damping": lambda o, lg: cmd_checks(o, lg, DAMPING), "fixed-size": cmd_fixed_size,
+         "cracks": cmd_cracks}[args.command](out, log)
     return 0
 
 

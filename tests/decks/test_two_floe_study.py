@@ -108,3 +108,34 @@ def test_accuracy_table_recomputed_from_the_committed_curves():
     for series in {r["series"] for r in rows}:
         at = [r for r in rows if r["series"] == series]
         assert len(at) >= 2 and at[-1]["setting"] == at[-1]["reference"]
+
+
+def test_fixed_size_series_groups_by_particle_size_and_fits_known_laws(tmp_path):
+    """Runs whose forces follow F_first = 100 h^1.5 and F_peak = 200 h at every particle size:
+    grouped by the row spacing h / rows (four sizes, two with fewer than three thicknesses and so no fit), with
+    the exponents recovered exactly; a check's run (h1.5_dt2) stays out."""
+    cases = [(0.5, 4), (1.0, 8), (0.75, 6), (1.0, 4), (1.5, 6), (2.0, 8), (2.0, 4), (3.0, 6)]
+    for h, n in cases + [(1.5, 4)]:
+        d = two_floe_study.case_dir(tmp_path, h, n)
+        d.mkdir(parents=True)
+        (d / "result.json").write_text(json.dumps({"F_first": 100 * h ** 1.5, "F_peak": 200 * h}))
+    check = two_floe_study.case_dir(tmp_path, 1.5, 6, "_dt2")
+    check.mkdir(parents=True)
+    (check / "result.json").write_text(json.dumps({"F_first": 1e9, "F_peak": 1e9}))
+    series = two_floe_study.fixed_size_series(tmp_path)
+    assert [s["row_spacing"] for s in series] == [0.125, 0.25]          # 0.375 and 0.5 have fewer than three
+    assert [p["h"] for p in series[1]["runs"]] == [1.0, 1.5, 2.0]
+    for s in series:
+        assert s["fit_first"]["exponent"] == pytest.approx(1.5, abs=1e-12)
+        assert s["fit_peak"]["exponent"] == pytest.approx(1.0, abs=1e-12)
+
+
+def test_committed_fixed_size_fits_are_those_of_the_committed_runs():
+    """fixed_size.json recomputed from the committed result.json files."""
+    committed = json.loads((STUDY / "fixed_size.json").read_text())
+    again = two_floe_study.fixed_size_series(STUDY)
+    assert [s["row_spacing"] for s in again] == [s["row_spacing"] for s in committed]
+    for c, a in zip(committed, again):
+        for key in ("fit_first", "fit_peak"):
+            for field in ("exponent", "exponent_lo", "exponent_hi", "prefactor"):
+                assert a[key][field] == pytest.approx(c[key][field], rel=1e-12)
