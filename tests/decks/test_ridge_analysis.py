@@ -75,6 +75,42 @@ def test_timestep_check_compares_realisations_at_dt_and_dt_over_2(tmp_path):
         study.window_statistics(tmp_path / "short" / "L10_r1", (2.0, 10.0))
 
 
+def test_variant_check_against_the_realisations_of_the_same_length(tmp_path):
+    """Baseline realisations r1, r2 at L = 10 m (means 99 and 101 N/m) and a partial L = 30 m run
+    beside them; a variant of r1 with mean 103 N/m: its change is taken from r1 (+4) and set
+    against the baseline's spread (sqrt 2); the L = 30 m run is not part of the baseline."""
+    from icedem.ridge import study
+
+    delta = np.arange(0.0, 10.01, 0.01)
+
+    def run(root, name, length, level, upto=len(delta)):
+        write_run(root, name, delta[:upto], level + np.sin(40 * delta[:upto]), np.full(upto, 7), np.full(upto, -2.0))
+        (Path(root) / name / "log.1.lammps").write_text(f"ridge_3d: L = {length:g} m, 12 rows\n")
+
+    run(tmp_path / "base", "L10_r1", 10, 99.0)
+    run(tmp_path / "base", "L10_r2", 10, 101.0)
+    run(tmp_path / "base", "L30_r1", 30, 50.0, upto=300)
+    run(tmp_path / "periodic", "L10_r1", 10, 103.0)
+    table = study.variant_check(tmp_path / "base", {"periodic": tmp_path / "periodic" / "L10_r1"}, (2.0, 10.0))
+    mean = table["statistics"]["mean_F_per_L"]
+    assert table["baseline"] == ["L10_r1", "L10_r2"]
+    assert mean["baseline_mean"] == pytest.approx(100.0, abs=0.02)
+    assert mean["baseline_spread"] == pytest.approx(math.sqrt(2.0), rel=1e-3)
+    assert mean["periodic"]["change_from_same_seed"] == pytest.approx(4.0, abs=1e-9)
+    assert mean["periodic"]["change_over_spread"] == pytest.approx(4.0 / math.sqrt(2.0), rel=1e-3)
+    text = study.variants_markdown(table)
+    assert "| mean F/L (kN/m) | 0.099, 0.101 | 0.103 (+0.004, +2.8 spreads) |" in text
+    assert "| broken bonds at the window's end | 7, 7 | 7 (+0) |" in text        # no spread: no ratio
+    run(tmp_path / "other", "L30_r1", 30, 50.0)
+    with pytest.raises(ValueError, match="no baseline run at L = 30"):
+        study.variant_check(tmp_path / "periodic", {"x": tmp_path / "other" / "L30_r1"}, (2.0, 10.0))
+    with pytest.raises(ValueError, match="not a ridge_3d run directory"):
+        study.variant_check(tmp_path / "base", {"x": tmp_path / "nowhere"}, (2.0, 10.0))
+    with pytest.raises(ValueError, match="share one ridge length"):
+        study.variant_check(tmp_path / "base", {"a": tmp_path / "periodic" / "L10_r1",
+                                                "b": tmp_path / "other" / "L30_r1"}, (2.0, 10.0))
+
+
 def test_load_inclination_of_a_sliding_load_on_a_smooth_30_degree_face():
     mu = 0.6
     n, t = np.array([0.5, np.sqrt(3) / 2]), np.array([np.sqrt(3) / 2, -0.5])    # face normal into the floe, down-slope

@@ -1,4 +1,4 @@
-"""Command line of the ridge study: ``python -m icedem.ridge {study,status,analyse,timestep}``.
+"""Command line of the ridge study: ``python -m icedem.ridge {study,status,analyse,timestep,thickness,variants,repose}``.
 
     python -m icedem.ridge study --size full --lengths 10 --realisations 2 --nice 10
     python -m icedem.ridge study --size full --lengths 10 --only 2     # one realisation, e.g. beside another
@@ -7,6 +7,8 @@
     python -m icedem.ridge analyse input_decks/ridge_3d/results/runs --window 30 60
     python -m icedem.ridge timestep --window 5 20     # runs/ at dt against runs_half_dt/ at dt/2
     python -m icedem.ridge thickness 0.95=results/runs 1.5=results/thickness/h1.5   # F/L against h
+    python -m icedem.ridge variants periodic=results/periodic/L10_r1   # one setting changed, against runs/
+    python -m icedem.ridge repose --mu-r 0 0.1 0.3      # slope angles of the rubble (in.repose)
 
 ``study`` runs one process at a time, each realisation to its δ, and is safe to stop: called
 again it continues every run from its newest restart file. ``--only R`` runs realisation R
@@ -61,6 +63,17 @@ def _status(args) -> int:
     return 0
 
 
+def _key_dir_pairs(parser, items, form: str) -> list:
+    """KEY=DIR arguments as (KEY, Path) pairs; a missing DIR is a usage error ending in ``form``."""
+    pairs = []
+    for item in items:
+        key, _, directory = item.partition("=")
+        if not directory:
+            parser.error(f"{form}, got {item!r}")
+        pairs.append((key, Path(directory)))
+    return pairs
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(prog="python -m icedem.ridge",
                                      description="3D ridge-length study (input_decks/ridge_3d).")
@@ -108,7 +121,59 @@ def main(argv=None) -> int:
                     help="window of ice pushed (m; default 10 20, the series' delta = 20 m)")
     th.add_argument("--out", type=Path, default=RESULTS / "thickness" / "thickness_series.json",
                     help="where the table goes (JSON; default results/thickness/thickness_series.json)")
+    va = sub.add_parser("variants", help="runs with one setting changed against the study's realisations")
+    va.add_argument("runs", nargs="+", metavar="NAME=DIR",
+                    help="a name and the run directory of a variant (one realisation, e.g. results/periodic/L10_r1)")
+    va.add_argument("--base", type=Path, default=RESULTS / "runs",
+                    help="directory of the study's runs, the baseline (default results/runs)")
+    va.add_argument("--window", type=float, nargs=2, default=(5.0, 20.0), metavar=("LO", "HI"),
+                    help="window of ice pushed (m; default 5 20, as the time-step check)")
+    va.add_argument("--out", type=Path, default=RESULTS / "variants.json",
+                    help="where the table goes (JSON, and beside it the markdown table .md; default results/variants.json)")
+    rp = sub.add_parser("repose", help="slope angles of the rubble: the tilting-bed test (in.repose)")
+    rp.add_argument("--mu-r", type=float, nargs="+", default=[0.0, 0.1, 0.3],
+                    help="rolling resistances (-; default 0 0.1 0.3)")
+    rp.add_argument("--seeds", type=int, nargs="+", default=[1, 2, 3],
+                    help="seeds of the random beds (seeds; default 1 2 3)")
+    rp.add_argument("--set", nargs=2, action="append", default=[], metavar=("VAR", "VALUE"),
+                    help="override a variable of in.repose, e.g. --set tilt_rate 0.25")
+    rp.add_argument("--nice", type=int, default=10, help="nice level of the runs (-, default 10)")
+    rp.add_argument("--out", type=Path, default=RESULTS / "repose",
+                    help="directory of the runs, repose.json and the figure (default results/repose)")
     args = parser.parse_args(argv)
+    if args.command == "variants":
+        import json
+
+        from icedem.ridge import study as study_analysis
+        variants = dict(_key_dir_pairs(parser, args.runs, "variants are given as NAME=DIR"))
+        try:
+            table = study_analysis.variant_check(args.base, variants, tuple(args.window))
+        except ValueError as err:
+            parser.error(str(err))
+        args.out.write_text(json.dumps(table, indent=1))
+        args.out.with_suffix(".md").write_text(study_analysis.variants_markdown(table))
+        for key, row in table["statistics"].items():
+            changes = ", ".join(f"{name} {row[name]['value']:.4g} ({row[name]['change_over_spread']:+.2f} spreads)"
+                                if row[name]["value"] is not None and row[name]["change_over_spread"] is not None
+                                else f"{name} {row[name]['value']}" for name in variants)
+            base = "nan" if row["baseline_mean"] is None else f"{row['baseline_mean']:.4g}"
+            print(f"{key}: baseline {base}; {changes}")
+        print(f"wrote {args.out} and {args.out.with_suffix('.md')}")
+        return 0
+    if args.command == "repose":
+        from icedem.ridge import repose
+        if any(m < 0 for m in args.mu_r):
+            parser.error("rolling resistances must not be negative")
+        table = repose.study(args.out, args.mu_r, args.seeds, dict(args.set), nice=args.nice)
+        for mu_r, row in table["per_mu_r"].items():
+            if row["runs"]:
+                print(f"mu_r {mu_r}: theta_start {row['theta_start']['mean']:.1f} "
+                      f"(spread {row['theta_start']['spread']:.1f}), theta_stop {row['theta_stop']['mean']:.1f} "
+                      f"(spread {row['theta_stop']['spread']:.1f}) degrees over {row['runs']} beds")
+            else:
+                print(f"mu_r {mu_r}: no bed flowed")
+        print(f"wrote {args.out / 'repose.json'}")
+        return 0
     if args.command == "study":
         if any(length <= 0 for length in args.lengths):
             parser.error("ridge lengths must be positive")
@@ -135,11 +200,11 @@ def main(argv=None) -> int:
 
         from icedem.ridge import study as study_analysis
         by_h = {}
-        for item in args.runs:
-            h, _, root = item.partition("=")
-            if not root:
-                parser.error(f"thickness runs are given as H=DIR, got {item!r}")
-            by_h.setdefault(float(h), []).extend(sorted(p.parent for p in Path(root).glob("*/run.json")))
+        for h, root in _key_dir_pairs(parser, args.runs, "thickness runs are given as H=DIR"):
+            found = sorted(p.parent for p in root.glob("*/run.json"))
+            if not found:
+                parser.error(f"no runs (*/run.json) under {root}")
+            by_h.setdefault(float(h), []).extend(found)
         table = study_analysis.thickness_series(by_h, tuple(args.window))
         args.out.parent.mkdir(parents=True, exist_ok=True)
         args.out.write_text(json.dumps(table, indent=1))

@@ -114,24 +114,30 @@ def rest_summary(rundir: Path, out: Path) -> dict | None:
     return rest
 
 
-def geometry_series(rundir: Path) -> list:
+def geometry_series(rundir: Path, near_delta: float | None = None) -> list:
     """Ridge geometry of every snapshot ridge_geo.<step>.lammpstrj, over all the ice (the keel
-    reaches 17 m in front of the rigid floe by δ = 60 m at L = 10 m)."""
+    reaches 17 m in front of the rigid floe by δ = 60 m at L = 10 m); with ``near_delta``, of
+    the one snapshot nearest that δ."""
     from icedem.analysis.readers import universe
 
-    var = _variables(rundir)
-    h, a = float(var["h"]), float(var["a"])
-    out = []
     files = sorted(rundir.glob("ridge_geo.*.lammpstrj"), key=lambda p: int(p.name.split(".")[-2]))
+    if not files:
+        return []
+    var = _variables(rundir)
+    h, a, v, dt = (float(var[k]) for k in ("h", "a", "v", "dt"))
+    if near_delta is not None:
+        files = [min(files, key=lambda p: abs(int(p.name.split(".")[-2]) * v * dt - near_delta))]
+    out = []
     for path in files:
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
-            u = universe(path, timestep=float(var["dt"]))
+            u = universe(path, timestep=dt)
         ts = u.trajectory[0]
+        rho_i, rho_w = float(var["rho_i"]), float(var["rho_w"])
         geo = rubble.geometry(ts.positions.astype(float), ts.data["radius"], ts.data["mass"],
-                              _length(rundir), h, float(var["rho_i"]), float(var["rho_w"]), a)
+                              _length(rundir), h, rho_i, rho_w, a)
         geo.pop("profile")
-        geo["delta"] = float(var["v"]) * ts.time
+        geo["delta"] = v * ts.time
         out.append(geo)
     return out
 
@@ -312,6 +318,87 @@ def timestep_check(coarse_root: Path, fine_root: Path, window) -> dict:
         row["change_over_spread"] = change / max(spreads) if spreads and max(spreads) > 0 else None
         out["statistics"][key] = row
     return out
+
+
+def variant_check(base_root: Path, variants: dict, window) -> dict:
+    """Runs of one realisation with a setting changed (``variants``: name -> run directory)
+    against the study's realisations at the deck's defaults (the runs under ``base_root`` of the
+    variants' ridge length):
+    per statistic of :func:`window_statistics`, and of the geometry at the window's end
+    (geometry_series), the baseline's values, their mean and spread (std between
+    realisations), each variant's value, its change from the baseline run of the same seed and
+    that change over the spread. A change within the spread is not resolved by these runs.
+    Each variant with an energy record also gets its budget per metre (records.energy_budget)."""
+    def stats(rundir):
+        row = window_statistics(rundir, window)
+        geo = geometry_series(rundir, near_delta=window[1])
+        if geo:
+            row.update({f"geometry_{k}": v for k, v in geo[0].items()})
+        return row
+
+    for d in variants.values():
+        if not (Path(d) / "run.json").exists():
+            raise ValueError(f"{d}: not a ridge_3d run directory (no run.json)")
+    lengths = {_length(Path(d)) for d in variants.values()}
+    if len(lengths) != 1:
+        raise ValueError(f"the variants must share one ridge length, got {sorted(lengths)}")
+    same_length = [p.parent for p in sorted(Path(base_root).glob("*/run.json")) if _length(p.parent) in lengths]
+    if not same_length:
+        raise ValueError(f"{base_root}: no baseline run at L = {lengths.pop():g} m")
+    base = {d.name: stats(d) for d in same_length}
+    out = {"window": list(window), "baseline": sorted(base), "variants": {}, "statistics": {}}
+    var = {name: (Path(d), stats(Path(d))) for name, d in variants.items()}
+    for key in next(iter(base.values())):
+        values = np.array([b.get(key, np.nan) for b in base.values()], dtype=float)
+        finite = values[np.isfinite(values)]
+        row = {"baseline": dict(zip(base, values.tolist())), "baseline_mean": float(finite.mean()) if len(finite) else None,
+               "baseline_spread": float(finite.std(ddof=1)) if len(finite) > 1 else None}
+        for name, (d, st) in var.items():
+            value = st.get(key)
+            same_seed = base.get(d.name, {}).get(key)
+            change = None if value is None or same_seed is None else value - same_seed
+            spread = row["baseline_spread"]
+            row[name] = {"value": value, "change_from_same_seed": change,
+                         "change_over_spread": change / spread if change is not None and spread else None}
+        out["statistics"][key] = row
+    out["energy"] = {name: records.energy_budget(records.read_energy(d), _length(d))
+                     for name, (d, _) in var.items() if (d / "ridge_energy.txt").exists()}
+    out["variants"] = {name: d.name if not d.is_absolute() else str(d.relative_to(Path(base_root).resolve().parent)) if d.is_relative_to(Path(base_root).resolve().parent) else str(d) for name, (d, _) in var.items()}
+    return out
+
+
+#: the rows of variants_markdown: key, label, scale, format
+VARIANT_ROWS = [("mean_F_per_L", "mean F/L (kN/m)", 1e-3, ".3g"), ("std_F_per_L", "std of F/L (kN/m)", 1e-3, ".3g"),
+                ("std_F_per_L_smoothed_0.2m", "std smoothed over 0.2 m (kN/m)", 1e-3, ".3g"),
+                ("broken_bonds", "broken bonds at the window's end", 1.0, ".0f"),
+                ("deepest_ice_m", "deepest ice (m)", 1.0, ".2f"),
+                ("geometry_keel_depth", "keel depth (m)", 1.0, ".2f"), ("geometry_keel_width", "keel width (m)", 1.0, ".1f"),
+                ("geometry_keel_area", "keel cross-section (m²)", 1.0, ".1f"),
+                ("geometry_sail_height", "sail height (m)", 1.0, ".2f")]
+
+
+def variants_markdown(table) -> str:
+    """The variant check as a table: per statistic the baseline realisations, and each variant's
+    value with its change from the baseline run of its seed and that change over the spread."""
+    names = list(table["variants"])
+    lines = ["| statistic (δ = %g–%g m) | %s | %s |" % (*table["window"], ", ".join(table["baseline"]),
+                                                    " | ".join(names)),
+             "|---|---|" + "---|" * len(names)]
+    for key, label, scale, fmt in VARIANT_ROWS:
+        row = table["statistics"].get(key)
+        if row is None:
+            continue
+        base = ", ".join(f"{v * scale:{fmt}}" for v in row["baseline"].values())
+        cells = []
+        for name in names:
+            v = row[name]
+            if v["value"] is None:
+                cells.append("–")
+                continue
+            over = "" if v["change_over_spread"] is None else f", {v['change_over_spread']:+.1f} spreads"
+            cells.append(f"{v['value'] * scale:{fmt}} ({v['change_from_same_seed'] * scale:+{fmt}}{over})")
+        lines.append(f"| {label} | {base} | " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
 
 
 def thickness_series(runs_by_h: dict, window) -> dict:
