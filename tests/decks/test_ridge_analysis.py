@@ -85,7 +85,8 @@ def test_variant_check_against_the_realisations_of_the_same_length(tmp_path):
 
     def run(root, name, length, level, upto=len(delta)):
         write_run(root, name, delta[:upto], level + np.sin(40 * delta[:upto]), np.full(upto, 7), np.full(upto, -2.0))
-        (Path(root) / name / "log.1.lammps").write_text(f"ridge_3d: L = {length:g} m, 12 rows\n")
+        (Path(root) / name / "log.1.lammps").write_text(f"ridge_3d: L = {length + 0.1:g} m, 12 rows\n")
+        (Path(root) / name / "run.json").write_text(json.dumps({"L": length}))
 
     run(tmp_path / "base", "L10_r1", 10, 99.0)
     run(tmp_path / "base", "L10_r2", 10, 101.0)
@@ -392,3 +393,33 @@ def test_committed_thickness_series_is_that_of_the_committed_records():
     for mine, theirs in zip(again["thicknesses"], table["thicknesses"]):
         assert mine["mean_F_per_L"] == pytest.approx(theirs["mean_F_per_L"], rel=1e-12)
     assert again["exponent"] == pytest.approx(table["exponent"], rel=1e-12)
+
+
+@pytest.mark.parametrize("name", ["variants.json", "damping.json"])
+def test_committed_variant_check_is_that_of_the_committed_records(name):
+    """Each committed variant check (results/variants.json: rolling resistance and the periodic
+    ridge; results/damping.json: the damping ratios): its force statistics recomputed from the
+    committed force records of the baseline runs and of each variant, and each variant's energy
+    budget (closing to 1e-4 of the energy put in) from its committed energy record. The geometry
+    comes from the dumps, which are not committed."""
+    from icedem.ridge import study
+
+    path = RESULTS / name
+    if not path.exists():
+        pytest.skip("no committed variant check")
+    table = json.loads(path.read_text())
+    window = tuple(table["window"])
+    runs = {name: RESULTS / "runs" / name for name in table["baseline"]}
+    for name, rundir in runs.items():
+        stats = study.window_statistics(rundir, window)
+        for key, value in stats.items():
+            assert table["statistics"][key]["baseline"][name] == pytest.approx(value, rel=1e-12)
+    for name, rel in table["variants"].items():
+        rundir = RESULTS / rel
+        stats = study.window_statistics(rundir, window)
+        for key, value in stats.items():
+            assert table["statistics"][key][name]["value"] == pytest.approx(value, rel=1e-12)
+        again = records.energy_budget(records.read_energy(rundir), table["energy"][name]["length_m"])
+        assert again["max_residual_over_input"] <= 1e-4
+        for term, value in table["energy"][name]["per_metre_J_per_m"].items():
+            assert again["per_metre_J_per_m"][term] == pytest.approx(value, rel=1e-9, abs=1e-9)

@@ -8,7 +8,7 @@ writes ``repose.json`` (the angles of every run, and their means per mu_r) and
 avalanches, is the angle of maximum stability of a bed at rest; theta_stop the angle at which
 the flowing bed comes to rest again; a pile's angle of repose lies between them. Before the
 avalanche the bed slips and re-arrests: the first slip is the tilt at which it first moves
-faster than v_stop.
+faster than v_stop; its creep is its mean downslope speed over 6-9 degrees of tilt.
 """
 
 from __future__ import annotations
@@ -62,6 +62,20 @@ def first_slip(tilt: np.ndarray, v_stop: float) -> float | None:
     return float(tilt[moving[0], 1]) if len(moving) else None
 
 
+#: the tilt range over which the creep below the avalanche is averaged (degrees)
+CREEP_RANGE = (6.0, 9.0)
+
+
+def creep_speed(tilt: np.ndarray, lo: float = CREEP_RANGE[0], hi: float = CREEP_RANGE[1]) -> float:
+    """The bed's mean downslope speed (m/s) while the tilt rises from ``lo`` to ``hi`` degrees:
+    its creep well below the avalanche."""
+    rising = np.concatenate([[True], np.diff(tilt[:, 1]) > 0])
+    inside = rising & (tilt[:, 1] >= lo) & (tilt[:, 1] <= hi)
+    if not inside.any():
+        raise ValueError(f"the tilt record never rises through {lo:g}-{hi:g} degrees")
+    return float(tilt[inside, 2].mean())
+
+
 def run_tilt(workdir: Path, variables: dict, nprocs: int = 1, nice: int = 0) -> dict:
     """Run in.repose in ``workdir`` with ``variables`` and return its angles (parse_log) and its
     wall time."""
@@ -74,8 +88,8 @@ def run_tilt(workdir: Path, variables: dict, nprocs: int = 1, nice: int = 0) -> 
 
 
 def summarise(rows: list) -> dict:
-    """Per mu_r: the mean and the spread (max - min) over seeds of theta_start, theta_stop and
-    the first slip."""
+    """Per mu_r: the mean and the spread (max - min) over seeds of theta_start, theta_stop, the
+    first slip and the creep, over the beds that flowed."""
     out = {}
     for mu_r in sorted({r["mu_r"] for r in rows}):
         group = [r for r in rows if r["mu_r"] == mu_r and r["theta_start"] is not None]
@@ -83,7 +97,7 @@ def summarise(rows: list) -> dict:
             out[f"{mu_r:g}"] = {"runs": 0}
             continue
         entry = {"runs": len(group)}
-        for key in ("theta_start", "theta_stop", "first_slip"):
+        for key in ("theta_start", "theta_stop", "first_slip", "creep_m_per_s"):
             values = np.array([r[key] for r in group])
             entry[key] = {"mean": float(values.mean()), "spread": float(values.max() - values.min())}
         out[f"{mu_r:g}"] = entry
@@ -129,11 +143,13 @@ def study(out: Path, mu_r_values, seeds, variables: dict | None = None, nice: in
                 result = parse_log(log.read_text())
             else:
                 result = run_tilt(rundir, {**(variables or {}), "mu_r": mu_r, "seed": seed}, nice=nice)
-            slip = first_slip(read_tilt(rundir / "repose_tilt.txt"), v_stop) if result["theta_start"] else None
+            tilt = read_tilt(rundir / "repose_tilt.txt")
+            slip = first_slip(tilt, v_stop) if result["theta_start"] else None
             rows.append({"mu_r": mu_r, "seed": seed, "dir": str(rundir), "v_start": v_start, "v_stop": v_stop,
-                         "first_slip": slip, **result})
+                         "first_slip": slip, "creep_m_per_s": creep_speed(tilt), **result})
             print(f"repose: mu_r {mu_r:g}, seed {seed}: first slip {slip}, theta_start "
-                  f"{result['theta_start']}, theta_stop {result['theta_stop']} degrees", flush=True)
+                  f"{result['theta_start']}, theta_stop {result['theta_stop']} degrees, creep "
+                  f"{rows[-1]['creep_m_per_s']:.2g} m/s", flush=True)
     table = {"variables": variables or {}, "runs": [{k: v for k, v in r.items() if k != "dir"} for r in rows],
              "per_mu_r": summarise(rows)}
     (out / "repose.json").write_text(json.dumps(table, indent=1))

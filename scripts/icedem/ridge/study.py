@@ -11,6 +11,7 @@ realisations), and the ratio of the std at the shortest to that at the longest L
 from __future__ import annotations
 
 import json
+import os
 import warnings
 from pathlib import Path
 
@@ -339,10 +340,13 @@ def variant_check(base_root: Path, variants: dict, window) -> dict:
     for d in variants.values():
         if not (Path(d) / "run.json").exists():
             raise ValueError(f"{d}: not a ridge_3d run directory (no run.json)")
-    lengths = {_length(Path(d)) for d in variants.values()}
+    # the requested ridge length (run.json): a periodic ridge spans whole lattice periods, so
+    # its L_y differs from the side-ice ridge's at the same L
+    lengths = {float(_meta(Path(d))["L"]) for d in variants.values()}
     if len(lengths) != 1:
         raise ValueError(f"the variants must share one ridge length, got {sorted(lengths)}")
-    same_length = [p.parent for p in sorted(Path(base_root).glob("*/run.json")) if _length(p.parent) in lengths]
+    same_length = [p.parent for p in sorted(Path(base_root).glob("*/run.json"))
+                   if float(_meta(p.parent)["L"]) in lengths]
     if not same_length:
         raise ValueError(f"{base_root}: no baseline run at L = {lengths.pop():g} m")
     base = {d.name: stats(d) for d in same_length}
@@ -363,7 +367,9 @@ def variant_check(base_root: Path, variants: dict, window) -> dict:
         out["statistics"][key] = row
     out["energy"] = {name: records.energy_budget(records.read_energy(d), _length(d))
                      for name, (d, _) in var.items() if (d / "ridge_energy.txt").exists()}
-    out["variants"] = {name: d.name if not d.is_absolute() else str(d.relative_to(Path(base_root).resolve().parent)) if d.is_relative_to(Path(base_root).resolve().parent) else str(d) for name, (d, _) in var.items()}
+    # each variant's directory relative to the baseline's parent (results/), as committed
+    out["variants"] = {name: os.path.relpath(d.resolve(), Path(base_root).resolve().parent)
+                       for name, (d, _) in var.items()}
     return out
 
 
