@@ -2,12 +2,17 @@
 its reader icedem.ridge.repose: the log and record parsers on known text, a small bed at two
 rolling resistances, and the deck's input checks."""
 
+from pathlib import Path
+
 import pytest
 
 from icedem import deck
 from icedem.ridge import repose
 
-SMALL_BED = {"nx": 4, "ny": 3, "layers": 3, "tilt_rate": 2.0}
+# a 3-diameter bed tilted fast, at 4x the deck's step (a quarter of the cost): that step moves
+# the mean theta_start of three beds by at most 3 degrees (results/repose/check_dt_2e-4 against
+# results/repose), small against the 21-degree rise between mu_r = 0 and 0.3 asserted below
+SMALL_BED = {"nx": 4, "ny": 3, "layers": 3, "tilt_rate": 2.0, "dt": 2e-4}
 
 
 def test_parse_log_reads_the_angles_and_the_wall_time():
@@ -41,6 +46,15 @@ def test_first_slip_is_the_first_motion_on_the_way_up(tmp_path):
                      [4, 24, 0.04, 0]], dtype=float)
     assert repose.first_slip(tilt, 0.03) == 18.0
     assert repose.first_slip(tilt[[0, 2]], 0.03) is None
+
+
+def test_creep_is_the_mean_speed_while_tilting_up_through_its_range():
+    import numpy as np
+    tilt = np.array([[0, 5, 9.0, 0], [1, 6, 1.0, 0], [2, 8, 3.0, 0], [3, 10, 9.0, 0], [4, 7, 9.0, 0]],
+                    dtype=float)
+    assert repose.creep_speed(tilt) == 2.0          # the rows at 6 and 8 degrees on the way up
+    with pytest.raises(ValueError, match="never rises through"):
+        repose.creep_speed(tilt, 20.0, 30.0)
 
 
 @pytest.fixture(scope="module")
@@ -77,3 +91,31 @@ def test_bad_input_gets_a_clear_error(tmp_path, bad, message):
     assert result.returncode != 0
     assert printed and message in printed[0]
     assert not (tmp_path / "repose_tilt.txt").exists()
+
+
+REPOSE_RESULTS = Path(__file__).resolve().parents[2] / "input_decks" / "ridge_3d" / "results" / "repose"
+
+
+@pytest.mark.parametrize("table_path", sorted(REPOSE_RESULTS.glob("**/repose.json")),
+                         ids=lambda p: str(p.parent.relative_to(REPOSE_RESULTS)))
+def test_committed_angles_follow_from_the_committed_tilt_records(table_path):
+    """Every committed repose.json (the study and its checks) against its committed tilt
+    records: the record (every 0.05 s) reaches its highest tilt within one record interval
+    (0.025 degrees at 0.5 degrees/s) before the avalanche halts the tilt, and ends within one
+    interval of theta_stop; the first slip, the creep and the per-mu_r summary are recomputed
+    exactly. A bed tilted only to theta_max without flowing has no angles, only its creep."""
+    import json
+
+    table = json.loads(table_path.read_text())
+    rate = float(table["variables"].get("tilt_rate", deck.defaults(repose.DECK)["tilt_rate"]))
+    step = rate * 0.05 + 1e-9
+    for run in table["runs"]:
+        tilt = repose.read_tilt(table_path.parent / f"mu_r{run['mu_r']:g}_s{run['seed']}" / "repose_tilt.txt")
+        assert repose.creep_speed(tilt) == run["creep_m_per_s"]
+        if run["theta_start"] is None:
+            assert tilt[:, 2].max() < run["v_start"]
+            continue
+        assert 0.0 <= run["theta_start"] - tilt[:, 1].max() <= step
+        assert abs(tilt[-1, 1] - run["theta_stop"]) <= step
+        assert repose.first_slip(tilt, run["v_stop"]) == run["first_slip"]
+    assert repose.summarise(table["runs"]) == table["per_mu_r"]
