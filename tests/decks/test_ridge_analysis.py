@@ -102,6 +102,15 @@ def test_variant_check_against_the_realisations_of_the_same_length(tmp_path):
     text = study.variants_markdown(table)
     assert "| mean F/L (kN/m) | 0.099, 0.101 | 0.103 (+0.004, +2.8 spreads) |" in text
     assert "| broken bonds at the window's end | 7, 7 | 7 (+0) |" in text        # no spread: no ratio
+    assert "geometry_keel_depth" not in table["statistics"]          # no dumps, no analysis
+    # the baseline's dumps gone, its analysis kept: the snapshot nearest the window's end
+    (tmp_path / "summary.json").write_text(json.dumps({"runs": [
+        {"run": "L10_r1", "geometry": [{"delta": 5.0, "keel_depth": 1.0}, {"delta": 9.9, "keel_depth": 2.0}]},
+        {"run": "L10_r2", "geometry": [{"delta": 10.0, "keel_depth": 3.0}]}]}))
+    keel = study.variant_check(tmp_path / "base", {"periodic": tmp_path / "periodic" / "L10_r1"},
+                               (2.0, 10.0))["statistics"]["geometry_keel_depth"]
+    assert keel["baseline"] == {"L10_r1": 2.0, "L10_r2": 3.0}
+    assert keel["periodic"]["value"] is None                         # a variant's own dumps only
     run(tmp_path / "other", "L30_r1", 30, 50.0)
     with pytest.raises(ValueError, match="no baseline run at L = 30"):
         study.variant_check(tmp_path / "periodic", {"x": tmp_path / "other" / "L30_r1"}, (2.0, 10.0))

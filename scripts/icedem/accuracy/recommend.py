@@ -59,7 +59,9 @@ DECKS = {
         "its force statistics are compared between ridge lengths to a few per cent",
         "one particle layer through the 0.95 m sheet (the plate's D matched by the beam width; "
         "input_decks/ridge_3d/README.md)",
-        "contacts 0.3 (rubble collisions lose energy as in the paper's restitution); bonds 0.75"),
+        "contacts 0.3 (rubble collisions lose energy as in the paper's restitution); bonds 0.75: "
+        "both halved, or raised to 0.6 and 1.0, the mean and std of F/L stay within the two "
+        "realisations' range, while halving breaks 2.7 spreads more bonds (the damping table below)"),
     "floe_scale_2d": DeckAdvice(
         ("contacts",), 0.3, 0.10,
         "its localisation measures are compared between runs at 2 seed-to-seed standard "

@@ -329,10 +329,19 @@ def variant_check(base_root: Path, variants: dict, window) -> dict:
     (geometry_series), the baseline's values, their mean and spread (std between
     realisations), each variant's value, its change from the baseline run of the same seed and
     that change over the spread. A change within the spread is not resolved by these runs.
-    Each variant with an energy record also gets its budget per metre (records.energy_budget)."""
+    A baseline run without its dumps takes its geometry from the analysis beside ``base_root``
+    (summary.json). Each variant with an energy record also gets its budget per metre (records.energy_budget)."""
+    # the baseline's analysis (python -m icedem.ridge analyse) keeps its geometry series, for
+    # runs whose dumps are not committed
+    summary_path = Path(base_root).parent / "summary.json"
+    analysed = ({r["run"]: r.get("geometry", []) for r in json.loads(summary_path.read_text())["runs"]}
+                if summary_path.exists() else {})
+
     def stats(rundir):
         row = window_statistics(rundir, window)
         geo = geometry_series(rundir, near_delta=window[1])
+        if not geo and analysed.get(rundir.name) and rundir.parent.resolve() == Path(base_root).resolve():
+            geo = [min(analysed[rundir.name], key=lambda g: abs(g["delta"] - window[1]))]
         if geo:
             row.update({f"geometry_{k}": v for k, v in geo[0].items()})
         return row
