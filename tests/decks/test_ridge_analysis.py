@@ -68,6 +68,18 @@ def test_timestep_check_compares_realisations_at_dt_and_dt_over_2(tmp_path):
     assert mean["dt/2"]["mean"] == pytest.approx(101.0, abs=0.02)
     assert mean["dt"]["spread"] == pytest.approx(math.sqrt(2.0), rel=1e-3)    # values -1, +1 about 100
     assert mean["change_over_spread"] == pytest.approx(1.0 / math.sqrt(2.0), rel=2e-3)
+    # a third realisation kept elsewhere, at the mean of each dt: the same means, a smaller spread
+    for root, level in (("more/coarse", 0.0), ("more/fine", 1.0)):
+        write_run(tmp_path / root, "L10_r3", delta, 100.0 + level + np.sin(40 * delta), np.minimum(delta * 10, 50),
+                  np.full_like(delta, -1.0))
+    more = study.timestep_check(tmp_path / "coarse", tmp_path / "fine", (2.0, 10.0),
+                                [(tmp_path / "more" / "coarse", tmp_path / "more" / "fine")])
+    assert more["runs"] == ["L10_r1", "L10_r2", "L10_r3"] and more["extra"] == [["more/coarse", "more/fine"]]
+    assert more["statistics"]["mean_F_per_L"]["dt/2"]["mean"] == pytest.approx(101.0, abs=0.02)
+    assert more["statistics"]["mean_F_per_L"]["dt"]["spread"] == pytest.approx(1.0, rel=1e-3)
+    with pytest.raises(ValueError, match="appears twice"):
+        study.timestep_check(tmp_path / "coarse", tmp_path / "fine", (2.0, 10.0),
+                             [(tmp_path / "coarse", tmp_path / "fine")])
     assert table["statistics"]["broken_bonds"]["dt"]["values"] == [51, 52]
     assert table["statistics"]["deepest_ice_m"]["dt/2"]["values"] == pytest.approx([-2.1, -3.1])
     write_run(tmp_path / "short", "L10_r1", delta[:500], np.ones(500), np.zeros(500), -np.ones(500))
@@ -365,7 +377,8 @@ def test_committed_time_step_check_is_that_of_the_committed_records():
     if not path.exists():
         pytest.skip("no committed time-step check")
     table = json.loads(path.read_text())
-    again = study.timestep_check(RESULTS / "runs", RESULTS / "runs_half_dt", tuple(table["window"]))
+    extra = [(RESULTS / c, RESULTS / f) for c, f in table.get("extra", [])]
+    again = study.timestep_check(RESULTS / "runs", RESULTS / "runs_half_dt", tuple(table["window"]), extra)
     assert again["runs"] == table["runs"]
     for key, row in table["statistics"].items():
         for label in ("dt", "dt/2"):

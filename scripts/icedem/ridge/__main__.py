@@ -112,6 +112,8 @@ def main(argv=None) -> int:
                     help="directory of the same realisations at dt/2 (default results/runs_half_dt)")
     ts.add_argument("--window", type=float, nargs=2, default=(5.0, 20.0), metavar=("LO", "HI"),
                     help="window of ice pushed (m; default 5 20: from a formed ridge to the check's δ = 20 m)")
+    ts.add_argument("--extra", type=Path, nargs=2, action="append", default=[], metavar=("COARSE", "FINE"),
+                    help="two more directories of realisations at dt and at dt/2 (repeatable)")
     ts.add_argument("--out", type=Path, default=RESULTS / "timestep_check.json",
                     help="where the table goes (JSON; default results/timestep_check.json)")
     th = sub.add_parser("thickness", help="the mean ridging force against the ice thickness")
@@ -188,7 +190,7 @@ def main(argv=None) -> int:
         import json
 
         from icedem.ridge import study as study_analysis
-        table = study_analysis.timestep_check(args.coarse, args.fine, tuple(args.window))
+        table = study_analysis.timestep_check(args.coarse, args.fine, tuple(args.window), args.extra)
         args.out.write_text(json.dumps(table, indent=1))
         for key, row in table["statistics"].items():
             print(f"{key}: dt {row['dt']['mean']:.4g}, dt/2 {row['dt/2']['mean']:.4g} "

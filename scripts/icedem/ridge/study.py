@@ -295,17 +295,25 @@ def window_statistics(rundir: Path, window) -> dict:
             "broken_bonds": int(rec["broken"][upto][-1]), "deepest_ice_m": float(rec["z_min"][upto].min())}
 
 
-def timestep_check(coarse_root: Path, fine_root: Path, window) -> dict:
+def timestep_check(coarse_root: Path, fine_root: Path, window, extra=()) -> dict:
     """The statistics the study reports, per realisation, at the deck's dt (runs under
     ``coarse_root``) and at dt/2 (the same realisations under ``fine_root``) over ``window``:
     per dt the mean over realisations and their spread (std between realisations), and the
     change from dt to dt/2 against that spread. Runs differ step by step once ice breaks, so
-    the distributions, not the records, are compared."""
+    the distributions, not the records, are compared. ``extra``: further (coarse, fine) pairs of
+    directories holding more realisations (e.g. ones not pushed the study's whole way)."""
     out = {"window": list(window), "statistics": {}}
-    names = sorted(p.parent.name for p in Path(fine_root).glob("*/run.json"))
-    per = {"dt": [window_statistics(Path(coarse_root) / n, window) for n in names],
-           "dt/2": [window_statistics(Path(fine_root) / n, window) for n in names]}
+    pairs = [(Path(coarse_root), Path(fine_root))] + [(Path(c), Path(f)) for c, f in extra]
+    runs = [(coarse / p.parent.name, fine / p.parent.name)
+            for coarse, fine in pairs for p in sorted(fine.glob("*/run.json"))]
+    names = [c.name for c, _ in runs]
+    if len(set(names)) != len(names):
+        raise ValueError(f"a realisation appears twice among the runs: {sorted(names)}")
+    per = {"dt": [window_statistics(c, window) for c, _ in runs],
+           "dt/2": [window_statistics(f, window) for _, f in runs]}
     out["runs"] = names
+    out["extra"] = [[os.path.relpath(c.resolve(), Path(coarse_root).resolve().parent),
+                     os.path.relpath(f.resolve(), Path(coarse_root).resolve().parent)] for c, f in pairs[1:]]
     for key in per["dt"][0]:
         row = {}
         for label, stats in per.items():
