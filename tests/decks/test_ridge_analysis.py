@@ -417,10 +417,11 @@ def test_committed_thickness_series_is_that_of_the_committed_records():
     assert again["exponent"] == pytest.approx(table["exponent"], rel=1e-12)
 
 
-@pytest.mark.parametrize("name", ["variants.json", "damping.json"])
+@pytest.mark.parametrize("name", ["variants.json", "rolling.json", "damping.json"])
 def test_committed_variant_check_is_that_of_the_committed_records(name):
-    """Each committed variant check (results/variants.json: rolling resistance and the periodic
-    ridge; results/damping.json: the damping ratios): its force statistics recomputed from the
+    """Each committed variant check (results/variants.json: rolling resistance 0.3 and the
+    periodic ridge; rolling.json: rolling resistance 0, and 0.3 on the second seed; damping.json:
+    the damping ratios): its force statistics recomputed from the
     committed force records of the baseline runs and of each variant, and each variant's energy
     budget (closing to 1e-4 of the energy put in) from its committed energy record. The geometry
     comes from the dumps, which are not committed."""
