@@ -28,8 +28,13 @@ TRACK_LENGTH = 20.0       # m of the sheet's front that is followed (the study)
 MIN_TRAJECTORY = 10.0     # m of ice pushed after rest for a trajectory to count (the study)
 
 
+def dump_step(path: Path) -> int:
+    """The step in a dump's name, <prefix>.<step>.lammpstrj."""
+    return int(path.name.split(".")[-2])
+
+
 def _segments(rundir: Path, pattern: str):
-    files = sorted(Path(rundir).glob(pattern), key=lambda p: int(p.name.split(".")[-2]))
+    files = sorted(Path(rundir).glob(pattern), key=dump_step)
     if not files:
         raise FileNotFoundError(f"no dumps {pattern} in {rundir}")
     return files

@@ -121,20 +121,19 @@ def geometry_series(rundir: Path, near_delta: float | None = None) -> list:
     the one snapshot nearest that δ."""
     from icedem.analysis.readers import universe
 
-    files = sorted(rundir.glob("ridge_geo.*.lammpstrj"), key=lambda p: int(p.name.split(".")[-2]))
+    files = sorted(rundir.glob("ridge_geo.*.lammpstrj"), key=rubble.dump_step)
     if not files:
         return []
     var = _variables(rundir)
-    h, a, v, dt = (float(var[k]) for k in ("h", "a", "v", "dt"))
+    h, a, v, dt, rho_i, rho_w = (float(var[k]) for k in ("h", "a", "v", "dt", "rho_i", "rho_w"))
     if near_delta is not None:
-        files = [min(files, key=lambda p: abs(int(p.name.split(".")[-2]) * v * dt - near_delta))]
+        files = [min(files, key=lambda p: abs(rubble.dump_step(p) * v * dt - near_delta))]
     out = []
     for path in files:
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
             u = universe(path, timestep=dt)
         ts = u.trajectory[0]
-        rho_i, rho_w = float(var["rho_i"]), float(var["rho_w"])
         geo = rubble.geometry(ts.positions.astype(float), ts.data["radius"], ts.data["mass"],
                               _length(rundir), h, rho_i, rho_w, a)
         geo.pop("profile")
@@ -295,6 +294,11 @@ def window_statistics(rundir: Path, window) -> dict:
             "broken_bonds": int(rec["broken"][upto][-1]), "deepest_ice_m": float(rec["z_min"][upto].min())}
 
 
+def _relative_to_results(path: Path, runs_root: Path) -> str:
+    """``path`` relative to the parent of the study's run directory (results/), as committed."""
+    return os.path.relpath(Path(path).resolve(), Path(runs_root).resolve().parent)
+
+
 def timestep_check(coarse_root: Path, fine_root: Path, window, extra=()) -> dict:
     """The statistics the study reports, per realisation, at the deck's dt (runs under
     ``coarse_root``) and at dt/2 (the same realisations under ``fine_root``) over ``window``:
@@ -312,8 +316,8 @@ def timestep_check(coarse_root: Path, fine_root: Path, window, extra=()) -> dict
     per = {"dt": [window_statistics(c, window) for c, _ in runs],
            "dt/2": [window_statistics(f, window) for _, f in runs]}
     out["runs"] = names
-    out["extra"] = [[os.path.relpath(c.resolve(), Path(coarse_root).resolve().parent),
-                     os.path.relpath(f.resolve(), Path(coarse_root).resolve().parent)] for c, f in pairs[1:]]
+    out["extra"] = [[_relative_to_results(c, coarse_root), _relative_to_results(f, coarse_root)]
+                    for c, f in pairs[1:]]
     for key in per["dt"][0]:
         row = {}
         for label, stats in per.items():
@@ -384,9 +388,7 @@ def variant_check(base_root: Path, variants: dict, window) -> dict:
         out["statistics"][key] = row
     out["energy"] = {name: records.energy_budget(records.read_energy(d), _length(d))
                      for name, (d, _) in var.items() if (d / "ridge_energy.txt").exists()}
-    # each variant's directory relative to the baseline's parent (results/), as committed
-    out["variants"] = {name: os.path.relpath(d.resolve(), Path(base_root).resolve().parent)
-                       for name, (d, _) in var.items()}
+    out["variants"] = {name: _relative_to_results(d, base_root) for name, (d, _) in var.items()}
     return out
 
 
