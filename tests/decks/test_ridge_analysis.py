@@ -365,6 +365,7 @@ def test_thickness_series_fits_the_power_law_of_known_means(tmp_path):
     for row in series["thicknesses"]:
         assert row["mean_F_per_L"] == pytest.approx(2000.0 * row["h"] ** 1.5, rel=1e-9)
     assert series["exponent"] == pytest.approx(1.5, abs=1e-9)
+    assert series["local_exponents"] == pytest.approx([1.5, 1.5], abs=1e-9)
     assert series["prefactor_N_per_m_at_1m"] == pytest.approx(2000.0, rel=1e-9)
     assert [len(r["runs"]) for r in series["thicknesses"]] == [1, 2, 1]
 
@@ -409,12 +410,13 @@ def test_committed_thickness_series_is_that_of_the_committed_records():
     if not path.exists():
         pytest.skip("no committed thickness series")
     table = json.loads(path.read_text())
-    roots = {0.95: RESULTS / "runs", 1.5: RESULTS / "thickness" / "h1.5"}
-    by_h = {row["h"]: [roots[row["h"]] / name for name in row["runs"]] for row in table["thicknesses"]}
-    again = study.thickness_series(by_h, tuple(table["window"]))
+    by_h = {row["h"]: [path.parent / d for d in row["dirs"]] for row in table["thicknesses"]}
+    again = study.thickness_series(by_h, tuple(table["window"]), relative_to=path.parent)
     for mine, theirs in zip(again["thicknesses"], table["thicknesses"]):
+        assert mine["dirs"] == theirs["dirs"]
         assert mine["mean_F_per_L"] == pytest.approx(theirs["mean_F_per_L"], rel=1e-12)
     assert again["exponent"] == pytest.approx(table["exponent"], rel=1e-12)
+    assert again["local_exponents"] == pytest.approx(table["local_exponents"], rel=1e-12)
 
 
 @pytest.mark.parametrize("name", ["variants.json", "rolling.json", "damping.json"])

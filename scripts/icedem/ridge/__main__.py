@@ -207,13 +207,14 @@ def main(argv=None) -> int:
             if not found:
                 parser.error(f"no runs (*/run.json) under {root}")
             by_h.setdefault(float(h), []).extend(found)
-        table = study_analysis.thickness_series(by_h, tuple(args.window))
         args.out.parent.mkdir(parents=True, exist_ok=True)
+        table = study_analysis.thickness_series(by_h, tuple(args.window), relative_to=args.out.parent)
         args.out.write_text(json.dumps(table, indent=1))
         for row in table["thicknesses"]:
             print(f"h = {row['h']:g} m: mean F/L {row['mean_F_per_L'] / 1e3:.3f} kN/m over {len(row['runs'])} run(s)")
         if "exponent" in table:
-            print(f"mean F/L = {table['prefactor_N_per_m_at_1m'] / 1e3:.3g} kN/m (h/1 m)^{table['exponent']:.3f}")
+            print(f"mean F/L = {table['prefactor_N_per_m_at_1m'] / 1e3:.3g} kN/m (h/1 m)^{table['exponent']:.3f}; "
+                  "local exponents " + ", ".join(f"{b:.2f}" for b in table["local_exponents"]))
         print(f"wrote {args.out}")
         return 0
     from icedem.ridge import study as study_analysis

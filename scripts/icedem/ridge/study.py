@@ -426,20 +426,29 @@ def variants_markdown(table) -> str:
     return "\n".join(lines) + "\n"
 
 
-def thickness_series(runs_by_h: dict, window) -> dict:
+def thickness_series(runs_by_h: dict, window, relative_to: Path | None = None) -> dict:
     """The mean ridging force against the ice thickness: ``runs_by_h`` maps h (m) to the run
     directories at that h; per h the window statistics of each run (:func:`window_statistics`)
-    and their mean, and the free power law mean F/L = A h^b fitted to the per-h means by least
-    squares in log-log (b and A; with three thicknesses there are no useful intervals)."""
+    and their mean; the free power law mean F/L = A h^b fitted to the per-h means by least
+    squares in log-log (b and A; with three thicknesses there are no useful intervals), and the
+    local exponent between neighbouring thicknesses, ln(F2/F1)/ln(h2/h1), which a single power
+    law would hold constant. With ``relative_to`` each row also gives its run directories
+    relative to it, so that the table can be recomputed from where it is committed."""
     rows = []
     for h in sorted(runs_by_h):
         stats = [window_statistics(Path(d), window) for d in runs_by_h[h]]
-        rows.append({"h": float(h), "runs": [Path(d).name for d in runs_by_h[h]], "statistics": stats,
-                     "mean_F_per_L": float(np.mean([st["mean_F_per_L"] for st in stats]))})
+        row = {"h": float(h), "runs": [Path(d).name for d in runs_by_h[h]], "statistics": stats,
+               "mean_F_per_L": float(np.mean([st["mean_F_per_L"] for st in stats]))}
+        if relative_to is not None:
+            row["dirs"] = [os.path.relpath(Path(d).resolve(), Path(relative_to).resolve()) for d in runs_by_h[h]]
+        rows.append(row)
     out = {"window": list(window), "thicknesses": rows}
     if len(rows) > 1:
-        b, log_a = np.polyfit(np.log([r["h"] for r in rows]), np.log([r["mean_F_per_L"] for r in rows]), 1)
-        out.update(exponent=float(b), prefactor_N_per_m_at_1m=float(np.exp(log_a)))
+        h = np.array([r["h"] for r in rows])
+        force = np.array([r["mean_F_per_L"] for r in rows])
+        b, log_a = np.polyfit(np.log(h), np.log(force), 1)
+        out.update(exponent=float(b), prefactor_N_per_m_at_1m=float(np.exp(log_a)),
+                   local_exponents=(np.diff(np.log(force)) / np.diff(np.log(h))).tolist())
     return out
 
 
