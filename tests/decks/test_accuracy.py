@@ -133,10 +133,11 @@ def test_the_ridge_time_step_table_is_rendered_from_its_check(tmp_path):
     assert "| broken_bonds | 800 | 800 | +0.0% | – |" in lines
 
 
-def test_the_ridge_damping_table_is_rendered_from_its_check(tmp_path):
-    """docs/accuracy.md's ridge damping rows are the variant table of damping.json (a change of
-    +500 N/m over a spread of 250 N/m reads +2.0 spreads); without the file it says so."""
-    missing = recommend.ridge_damping_lines(tmp_path / "none.json")
+def test_the_ridge_variant_tables_are_rendered_from_their_checks(tmp_path):
+    """docs/accuracy.md's ridge variant rows (damping, the face's resolution) are the variant
+    table of their check (a change of +500 N/m over a spread of 250 N/m reads +2.0 spreads);
+    without the file it says so."""
+    missing = recommend.ridge_variant_lines(tmp_path / "none.json", "The ridge's damping", "Damping")
     assert len(missing) == 1 and "not measured" in missing[0]
     check = {"window": [5.0, 20.0], "baseline": {"L10_r1": {}, "L10_r2": {}}, "variants": {"half": "d/half"},
              "statistics": {"mean_F_per_L": {"baseline": {"L10_r1": 4000.0, "L10_r2": 4250.0},
@@ -144,6 +145,7 @@ def test_the_ridge_damping_table_is_rendered_from_its_check(tmp_path):
                                                       "change_over_spread": 2.0}}}}
     path = tmp_path / "damping.json"
     path.write_text(json.dumps(check))
-    lines = recommend.ridge_damping_lines(path)
+    lines = recommend.ridge_variant_lines(path, "The ridge's damping", "Damping")
+    assert lines[0].startswith("The ridge's damping (") and '"Damping"' in lines[0]
     assert "| statistic (δ = 5–20 m) | L10_r1, L10_r2 | half |" in lines
     assert "| mean F/L (kN/m) | 4, 4.25 | 4.5 (+0.5, +2.0 spreads) |" in lines

@@ -139,25 +139,31 @@ def ridge_timestep_lines(path: Path = RIDGE_TIMESTEP) -> list:
     return lines
 
 
-#: the ridge with its damping ratios changed (``python -m icedem.ridge variants``), when committed
-RIDGE_DAMPING = env.ROOT / "input_decks" / "ridge_3d" / "results" / "damping.json"
+#: the ridge's variant checks (``python -m icedem.ridge variants``), when committed: per check
+#: its table, what changed, and the section of the ridge's results page that explains it
+RIDGE_RESULTS = env.ROOT / "input_decks" / "ridge_3d" / "results"
+RIDGE_VARIANT_CHECKS = (
+    (RIDGE_RESULTS / "damping.json", "The 3D ridge's damping ratios changed, realisation 1 at L = 10 m "
+     "against the two realisations at the deck's", "Damping"),
+    (RIDGE_RESULTS / "face.json", "The 3D ridge's resolution of the rigid floe's sloped face: its "
+     "particles at 0.125 a instead of the deck's 0.25 a, both realisations at L = 10 m, each "
+     "against the same realisation at the deck's", "The rigid face's particle size"),
+)
 
 
-def ridge_damping_lines(path: Path = RIDGE_DAMPING) -> list:
-    """The ridge's damping check as the variant table of icedem.ridge.study, or a line saying it
-    is missing."""
+def ridge_variant_lines(path: Path, what: str, section: str) -> list:
+    """A ridge variant check as the variant table of icedem.ridge.study, introduced by ``what``
+    and the results page's ``section``, or a line saying it is missing."""
     import json
 
     from icedem.ridge import study
 
     if not path.exists():
-        return ["The 3D ridge's statistics with other damping ratios are not measured yet "
-                "(`python -m icedem.ridge variants`)."]
+        return [f"{what}: not measured yet (`python -m icedem.ridge variants`)."]
     table = json.loads(path.read_text())
-    return ["The 3D ridge's damping ratios changed, realisation 1 at L = 10 m against the two "
-            "realisations at the deck's (`python -m icedem.ridge variants`, "
+    return [f"{what} (`python -m icedem.ridge variants`, "
             "[input_decks/ridge_3d/results/README.md](../input_decks/ridge_3d/results/README.md), "
-            "\"Damping\"; each change is set against the spread between the realisations):", "",
+            f"\"{section}\"; each change is set against the spread between the realisations):", "",
             *study.variants_markdown(table).splitlines()]
 
 
@@ -192,7 +198,9 @@ def markdown(results: list, workdir: Path) -> list:
               "first failure and force-displacement curve at dt, dt/2, dt/4, at 4, 6, 8 rows "
               "and with its damping ratios halved and doubled (h = 1.5 m) in [input_decks/two_floe_2d/README.md](../input_decks/two_floe_2d/README.md) "
               "(error against run time; its study's accuracy.csv).", ""]
-    lines += ridge_timestep_lines() + [""] + ridge_damping_lines() + [""]
+    lines += ridge_timestep_lines() + [""]
+    for check in RIDGE_VARIANT_CHECKS:
+        lines += ridge_variant_lines(*check) + [""]
     lines += ["The restitution cases are head-on impacts: no contact slides in them, so the "
               "friction reset of a sliding contact ([pair_ice_contact.md](pair_ice_contact.md), "
               "\"Friction\") made after they were run does not change them.", ""]
