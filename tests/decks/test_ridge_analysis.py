@@ -51,6 +51,29 @@ def write_run(root, name, delta, force, broken, zmin):
     (d / "run.json").write_text("{}")
 
 
+def test_first_loading_counts_only_up_to_the_given_push(tmp_path):
+    """A record loaded from delta = 1 m: F = 2 Fz and a 300 N/m peak at 1.5 m up to 10 m, then
+    F = Fz and a 900 N/m peak beyond: up to 10 m the inclination is 2, the first peak 3 times
+    the later 100 N/m, and the largest floe overlap that of the first 10 m (0.05 a, not 0.2 a)."""
+    from icedem.ridge import study
+
+    delta = np.arange(0.0, 20.001, 0.01)
+    force = np.where(delta >= 1.0, 100.0, 0.0)
+    force[np.isclose(delta, 1.5)] = 300.0
+    force[np.isclose(delta, 15.0)] = 900.0
+    vertical = np.where(delta <= 10.0 + 1e-9, 0.5, 1.0) * force
+    overlap = np.where(delta <= 10.0 + 1e-9, 0.05, 0.2)
+    d = tmp_path / "L10_r1"
+    d.mkdir()
+    rows = [f"{k} {x} {f} {fz} 0 0 0.01 {o} 0 -1" for k, (x, f, fz, o) in enumerate(zip(delta, force, vertical, overlap))]
+    (d / "ridge_force.txt").write_text("\n".join(["# " + " ".join(records.COLUMNS)] + rows) + "\n")
+    first = study.first_loading_statistics(d, 10.0)
+    assert first["F_over_Fz"] == pytest.approx(2.0, rel=1e-12)
+    assert first["first_peak_over_later_mean"] == pytest.approx(3.0, rel=1e-12)
+    assert first["max_overlap_floe_a"] == pytest.approx(0.05, rel=1e-12)
+    assert study.first_loading_statistics(d, 20.0)["max_overlap_floe_a"] == pytest.approx(0.2, rel=1e-12)
+
+
 def test_timestep_check_compares_realisations_at_dt_and_dt_over_2(tmp_path):
     """Two realisations at each dt, with known means: the table gives each dt's mean over
     realisations, their spread, and the change against it; a run short of the window is refused."""
@@ -419,11 +442,12 @@ def test_committed_thickness_series_is_that_of_the_committed_records():
     assert again["local_exponents"] == pytest.approx(table["local_exponents"], rel=1e-12)
 
 
-@pytest.mark.parametrize("name", ["variants.json", "rolling.json", "damping.json"])
+@pytest.mark.parametrize("name", ["variants.json", "rolling.json", "damping.json", "face.json"])
 def test_committed_variant_check_is_that_of_the_committed_records(name):
     """Each committed variant check (results/variants.json: rolling resistance 0.3 and the
     periodic ridge; rolling.json: rolling resistance 0, and 0.3 on the second seed; damping.json:
-    the damping ratios): its force statistics recomputed from the
+    the damping ratios; face.json: the rigid face's particle size): its force statistics (and
+    first loading, where the check has it) recomputed from the
     committed force records of the baseline runs and of each variant, and each variant's energy
     budget (closing to 1e-4 of the energy put in) from its committed energy record. The geometry
     comes from the dumps, which are not committed."""
@@ -435,14 +459,19 @@ def test_committed_variant_check_is_that_of_the_committed_records(name):
     table = json.loads(path.read_text())
     window = tuple(table["window"])
     runs = {name: RESULTS / "runs" / name for name in table["baseline"]}
-    for name, rundir in runs.items():
+
+    def recomputed(rundir):
         stats = study.window_statistics(rundir, window)
-        for key, value in stats.items():
+        if "F_over_Fz" in table["statistics"]:      # checks made since the first loading is in the table
+            stats |= study.first_loading_statistics(rundir, window[1])
+        return stats
+
+    for name, rundir in runs.items():
+        for key, value in recomputed(rundir).items():
             assert table["statistics"][key]["baseline"][name] == pytest.approx(value, rel=1e-12)
     for name, rel in table["variants"].items():
         rundir = RESULTS / rel
-        stats = study.window_statistics(rundir, window)
-        for key, value in stats.items():
+        for key, value in recomputed(rundir).items():
             assert table["statistics"][key][name]["value"] == pytest.approx(value, rel=1e-12)
         again = records.energy_budget(records.read_energy(rundir), table["energy"][name]["length_m"])
         assert again["max_residual_over_input"] <= 1e-4

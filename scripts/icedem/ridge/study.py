@@ -294,6 +294,21 @@ def window_statistics(rundir: Path, window) -> dict:
             "broken_bonds": int(rec["broken"][upto][-1]), "deepest_ice_m": float(rec["z_min"][upto].min())}
 
 
+def first_loading_statistics(rundir: Path, upto: float) -> dict:
+    """A run's first loading of the rigid floe, from its force record up to δ = ``upto`` only
+    (so that runs pushed further compare on the same span): the load's mean inclination F/F_z
+    (records.load_inclination), the first peak over the later mean up to ``upto``
+    (records.first_peak_ratio) and the largest overlap of the pairs with the floe or the ice
+    (a; the record's bound on the overlap with the floe)."""
+    rec = records.read_force(rundir)
+    upto_rows = rec["delta"] <= upto + 1e-9
+    cut = {name: column[upto_rows] for name, column in rec.items()}
+    start = records.first_contact(cut)
+    return {"F_over_Fz": records.load_inclination(cut),
+            "first_peak_over_later_mean": records.first_peak_ratio(cut, later=(start + 2.0, upto)),
+            "max_overlap_floe_a": float(cut["overlap_floe"].max())}
+
+
 def _relative_to_results(path: Path, runs_root: Path) -> str:
     """``path`` relative to the parent of the study's run directory (results/), as committed."""
     return os.path.relpath(Path(path).resolve(), Path(runs_root).resolve().parent)
@@ -342,7 +357,8 @@ def variant_check(base_root: Path, variants: dict, window) -> dict:
     realisations), each variant's value, its change from the baseline run of the same seed and
     that change over the spread. A change within the spread is not resolved by these runs.
     A baseline run without its dumps takes its geometry from the analysis beside ``base_root``
-    (summary.json). Each variant with an energy record also gets its budget per metre (records.energy_budget)."""
+    (summary.json). The first loading (:func:`first_loading_statistics`) counts up to the
+    window's end. Each variant with an energy record also gets its budget per metre (records.energy_budget)."""
     # the baseline's analysis (python -m icedem.ridge analyse) keeps its geometry series, for
     # runs whose dumps are not committed
     summary_path = Path(base_root).parent / "summary.json"
@@ -350,7 +366,7 @@ def variant_check(base_root: Path, variants: dict, window) -> dict:
                 if summary_path.exists() else {})
 
     def stats(rundir):
-        row = window_statistics(rundir, window)
+        row = window_statistics(rundir, window) | first_loading_statistics(rundir, window[1])
         geo = geometry_series(rundir, near_delta=window[1])
         if not geo and analysed.get(rundir.name) and rundir.parent.resolve() == Path(base_root).resolve():
             geo = [min(analysed[rundir.name], key=lambda g: abs(g["delta"] - window[1]))]
@@ -399,7 +415,10 @@ VARIANT_ROWS = [("mean_F_per_L", "mean F/L (kN/m)", 1e-3, ".3g"), ("std_F_per_L"
                 ("deepest_ice_m", "deepest ice (m)", 1.0, ".2f"),
                 ("geometry_keel_depth", "keel depth (m)", 1.0, ".2f"), ("geometry_keel_width", "keel width (m)", 1.0, ".1f"),
                 ("geometry_keel_area", "keel cross-section (m²)", 1.0, ".1f"),
-                ("geometry_sail_height", "sail height (m)", 1.0, ".2f")]
+                ("geometry_sail_height", "sail height (m)", 1.0, ".2f"),
+                ("F_over_Fz", "F/F_z of the load up to the window's end", 1.0, ".2f"),
+                ("first_peak_over_later_mean", "first peak over the later mean F/L", 1.0, ".2f"),
+                ("max_overlap_floe_a", "largest overlap with the floe, at most (a)", 1.0, ".3f")]
 
 
 def variants_markdown(table) -> str:
