@@ -52,16 +52,17 @@ def write_run(root, name, delta, force, broken, zmin):
 
 
 def test_first_loading_counts_only_up_to_the_given_push(tmp_path):
-    """A record loaded from delta = 1 m: F = 2 Fz and a 300 N/m peak at 1.5 m up to 10 m, then
-    F = Fz and a 900 N/m peak beyond: up to 10 m the inclination is 2, the first peak 3 times
-    the later 100 N/m, and the largest floe overlap that of the first 10 m (0.05 a, not 0.2 a)."""
+    """A record loaded from delta = 1 m at 100 N/m, with a 300 N/m peak at 1.5 m and a 900 N/m
+    one at 15 m, F = 2 Fz over the first 2 m of contact and F = Fz after: the first loading's
+    inclination is 2, its peak 3 times the mean from 3 to 10 m, and the largest floe overlap up
+    to 10 m that of the first 10 m (0.05 a, not the 0.2 a beyond)."""
     from icedem.ridge import study
 
     delta = np.arange(0.0, 20.001, 0.01)
     force = np.where(delta >= 1.0, 100.0, 0.0)
     force[np.isclose(delta, 1.5)] = 300.0
     force[np.isclose(delta, 15.0)] = 900.0
-    vertical = np.where(delta <= 10.0 + 1e-9, 0.5, 1.0) * force
+    vertical = np.where(delta <= 3.0 + 1e-9, 0.5, 1.0) * force
     overlap = np.where(delta <= 10.0 + 1e-9, 0.05, 0.2)
     d = tmp_path / "L10_r1"
     d.mkdir()

@@ -294,19 +294,22 @@ def window_statistics(rundir: Path, window) -> dict:
             "broken_bonds": int(rec["broken"][upto][-1]), "deepest_ice_m": float(rec["z_min"][upto].min())}
 
 
-def first_loading_statistics(rundir: Path, upto: float) -> dict:
+def first_loading_statistics(rundir: Path, upto: float, span: float = 2.0) -> dict:
     """A run's first loading of the rigid floe, from its force record up to δ = ``upto`` only
     (so that runs pushed further compare on the same span): the load's mean inclination F/F_z
-    (records.load_inclination), the first peak over the later mean up to ``upto``
-    (records.first_peak_ratio) and the largest overlap of the pairs with the floe or the ice
-    (a; the record's bound on the overlap with the floe)."""
+    over the first ``span`` m of push after first contact (records.load_inclination), the
+    largest F/L there over the mean from there to ``upto`` (records.first_peak_ratio) and the
+    largest overlap of the pairs with the floe or the ice up to ``upto`` (a; the record's bound
+    on the overlap with the floe)."""
     rec = records.read_force(rundir)
-    upto_rows = rec["delta"] <= upto + 1e-9
-    cut = {name: column[upto_rows] for name, column in rec.items()}
-    start = records.first_contact(cut)
-    return {"F_over_Fz": records.load_inclination(cut),
-            "first_peak_over_later_mean": records.first_peak_ratio(cut, later=(start + 2.0, upto)),
-            "max_overlap_floe_a": float(cut["overlap_floe"].max())}
+    start = records.first_contact(rec)
+
+    def cut(hi):
+        rows = rec["delta"] <= hi + 1e-9
+        return {name: column[rows] for name, column in rec.items()}
+    return {"F_over_Fz": records.load_inclination(cut(start + span)),
+            "first_peak_over_later_mean": records.first_peak_ratio(cut(upto), span=span, later=(start + span, upto)),
+            "max_overlap_floe_a": float(cut(upto)["overlap_floe"].max())}
 
 
 def _relative_to_results(path: Path, runs_root: Path) -> str:
@@ -357,8 +360,8 @@ def variant_check(base_root: Path, variants: dict, window) -> dict:
     realisations), each variant's value, its change from the baseline run of the same seed and
     that change over the spread. A change within the spread is not resolved by these runs.
     A baseline run without its dumps takes its geometry from the analysis beside ``base_root``
-    (summary.json). The first loading (:func:`first_loading_statistics`) counts up to the
-    window's end. Each variant with an energy record also gets its budget per metre (records.energy_budget)."""
+    (summary.json). The first loading (:func:`first_loading_statistics`) counts the record up
+    to the window's end only. Each variant with an energy record also gets its budget per metre (records.energy_budget)."""
     # the baseline's analysis (python -m icedem.ridge analyse) keeps its geometry series, for
     # runs whose dumps are not committed
     summary_path = Path(base_root).parent / "summary.json"
@@ -416,7 +419,7 @@ VARIANT_ROWS = [("mean_F_per_L", "mean F/L (kN/m)", 1e-3, ".3g"), ("std_F_per_L"
                 ("geometry_keel_depth", "keel depth (m)", 1.0, ".2f"), ("geometry_keel_width", "keel width (m)", 1.0, ".1f"),
                 ("geometry_keel_area", "keel cross-section (m²)", 1.0, ".1f"),
                 ("geometry_sail_height", "sail height (m)", 1.0, ".2f"),
-                ("F_over_Fz", "F/F_z of the load up to the window's end", 1.0, ".2f"),
+                ("F_over_Fz", "F/F_z over the first 2 m after contact", 1.0, ".2f"),
                 ("first_peak_over_later_mean", "first peak over the later mean F/L", 1.0, ".2f"),
                 ("max_overlap_floe_a", "largest overlap with the floe, at most (a)", 1.0, ".3f")]
 
