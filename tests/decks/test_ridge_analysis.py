@@ -392,6 +392,7 @@ def test_thickness_series_fits_the_power_law_of_known_means(tmp_path):
     assert series["local_exponents"] == pytest.approx([1.5, 1.5], abs=1e-9)
     assert series["prefactor_N_per_m_at_1m"] == pytest.approx(2000.0, rel=1e-9)
     assert [len(r["runs"]) for r in series["thicknesses"]] == [1, 2, 1]
+    assert not any("energy_per_metre_J_per_m" in r for r in series["thicknesses"])   # no energy records
 
 
 def test_committed_time_step_check_is_that_of_the_committed_records():
@@ -439,6 +440,9 @@ def test_committed_thickness_series_is_that_of_the_committed_records():
     for mine, theirs in zip(again["thicknesses"], table["thicknesses"]):
         assert mine["dirs"] == theirs["dirs"]
         assert mine["mean_F_per_L"] == pytest.approx(theirs["mean_F_per_L"], rel=1e-12)
+        assert mine.get("energy_max_residual_over_input", 0.0) <= 1e-4
+        for term, value in theirs.get("energy_per_metre_J_per_m", {}).items():
+            assert mine["energy_per_metre_J_per_m"][term] == pytest.approx(value, rel=1e-9, abs=1e-9)
     assert again["exponent"] == pytest.approx(table["exponent"], rel=1e-12)
     assert again["local_exponents"] == pytest.approx(table["local_exponents"], rel=1e-12)
 

@@ -211,7 +211,14 @@ def main(argv=None) -> int:
         table = study_analysis.thickness_series(by_h, tuple(args.window), relative_to=args.out.parent)
         args.out.write_text(json.dumps(table, indent=1))
         for row in table["thicknesses"]:
-            print(f"h = {row['h']:g} m: mean F/L {row['mean_F_per_L'] / 1e3:.3f} kN/m over {len(row['runs'])} run(s)")
+            line = f"h = {row['h']:g} m: mean F/L {row['mean_F_per_L'] / 1e3:.3f} kN/m over {len(row['runs'])} run(s)"
+            if "energy_per_metre_J_per_m" in row:
+                e = row["energy_per_metre_J_per_m"]
+                put_in = e["W_push"] + e["E_fed"]
+                line += (f"; per metre of ridge ({row['energy_runs']} run(s)) {put_in / 1e3:.1f} kJ/m put in, "
+                         f"{e['dE_pot'] / put_in:.1%} to potential energy, {e['D_contact_tangential'] / put_in:.1%} "
+                         f"to friction, {e['D_drag'] / put_in:.1%} to drag")
+            print(line)
         if "exponent" in table:
             print(f"mean F/L = {table['prefactor_N_per_m_at_1m'] / 1e3:.3g} kN/m (h/1 m)^{table['exponent']:.3f}; "
                   "local exponents " + ", ".join(f"{b:.2f}" for b in table["local_exponents"]))

@@ -454,13 +454,22 @@ def thickness_series(runs_by_h: dict, window, relative_to: Path | None = None) -
     and their mean; the free power law mean F/L = A h^b fitted to the per-h means by least
     squares in log-log (b and A; with three thicknesses there are no useful intervals), and the
     local exponent between neighbouring thicknesses, ln(F2/F1)/ln(h2/h1), which a single power
-    law would hold constant. With ``relative_to`` each row also gives its run directories
-    relative to it, so that the table can be recomputed from where it is committed."""
+    law would hold constant. Per h, the runs with an energy record also give the mean of their
+    budgets per metre of ridge over their whole push (records.energy_budget) and its worst
+    closure. With ``relative_to`` each row also gives its run directories relative to it, so
+    that the table can be recomputed from where it is committed."""
     rows = []
     for h in sorted(runs_by_h):
         stats = [window_statistics(Path(d), window) for d in runs_by_h[h]]
         row = {"h": float(h), "runs": [Path(d).name for d in runs_by_h[h]], "statistics": stats,
                "mean_F_per_L": float(np.mean([st["mean_F_per_L"] for st in stats]))}
+        budgets = [records.energy_budget(records.read_energy(Path(d)), _length(Path(d)))
+                   for d in runs_by_h[h] if (Path(d) / "ridge_energy.txt").exists()]
+        if budgets:
+            row["energy_per_metre_J_per_m"] = {term: float(np.mean([b["per_metre_J_per_m"][term] for b in budgets]))
+                                               for term in budgets[0]["per_metre_J_per_m"]}
+            row["energy_runs"] = len(budgets)
+            row["energy_max_residual_over_input"] = max(b["max_residual_over_input"] for b in budgets)
         if relative_to is not None:
             row["dirs"] = [os.path.relpath(Path(d).resolve(), Path(relative_to).resolve()) for d in runs_by_h[h]]
         rows.append(row)
