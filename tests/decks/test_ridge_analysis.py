@@ -393,6 +393,8 @@ def test_thickness_series_fits_the_power_law_of_known_means(tmp_path):
     assert series["prefactor_N_per_m_at_1m"] == pytest.approx(2000.0, rel=1e-9)
     assert [len(r["runs"]) for r in series["thicknesses"]] == [1, 2, 1]
     assert not any("energy_per_metre_J_per_m" in r for r in series["thicknesses"])   # no energy records
+    assert "energy_exponents" not in series
+    assert series["deepest_ice_exponent"] == pytest.approx(0.0, abs=1e-9)            # all at -1 m
 
 
 def test_committed_time_step_check_is_that_of_the_committed_records():
@@ -445,6 +447,8 @@ def test_committed_thickness_series_is_that_of_the_committed_records():
             assert mine["energy_per_metre_J_per_m"][term] == pytest.approx(value, rel=1e-9, abs=1e-9)
     assert again["exponent"] == pytest.approx(table["exponent"], rel=1e-12)
     assert again["local_exponents"] == pytest.approx(table["local_exponents"], rel=1e-12)
+    assert again["deepest_ice_exponent"] == pytest.approx(table["deepest_ice_exponent"], rel=1e-12)
+    assert again.get("energy_exponents") == pytest.approx(table.get("energy_exponents"), rel=1e-12)
 
 
 @pytest.mark.parametrize("name", ["variants.json", "rolling.json", "damping.json", "face.json"])

@@ -222,6 +222,9 @@ def main(argv=None) -> int:
         if "exponent" in table:
             print(f"mean F/L = {table['prefactor_N_per_m_at_1m'] / 1e3:.3g} kN/m (h/1 m)^{table['exponent']:.3f}; "
                   "local exponents " + ", ".join(f"{b:.2f}" for b in table["local_exponents"]))
+            print(f"deepest ice (h/1 m)^{table['deepest_ice_exponent']:.2f}" + "".join(
+                f"; {term} (h/1 m)^{b:.2f}" for term, b in table.get("energy_exponents", {}).items()
+                if term in ("put_in", "dE_pot", "D_contact_tangential", "D_drag")))
         print(f"wrote {args.out}")
         return 0
     from icedem.ridge import study as study_analysis

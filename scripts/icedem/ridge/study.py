@@ -480,6 +480,15 @@ def thickness_series(runs_by_h: dict, window, relative_to: Path | None = None) -
         b, log_a = np.polyfit(np.log(h), np.log(force), 1)
         out.update(exponent=float(b), prefactor_N_per_m_at_1m=float(np.exp(log_a)),
                    local_exponents=(np.diff(np.log(force)) / np.diff(np.log(h))).tolist())
+        # the same free power law for the depth of the deepest ice (per-h mean) and, where every
+        # h has a budget, for each energy term per metre of ridge (positive terms only)
+        depth = [-np.mean([st["deepest_ice_m"] for st in r["statistics"]]) for r in rows]
+        out["deepest_ice_exponent"] = float(np.polyfit(np.log(h), np.log(depth), 1)[0])
+        if all("energy_per_metre_J_per_m" in r for r in rows):
+            terms = {t: [r["energy_per_metre_J_per_m"][t] for r in rows] for t in rows[0]["energy_per_metre_J_per_m"]}
+            terms["put_in"] = [a + b for a, b in zip(terms["W_push"], terms["E_fed"])]
+            out["energy_exponents"] = {t: float(np.polyfit(np.log(h), np.log(v), 1)[0])
+                                       for t, v in terms.items() if min(v) > 0}
     return out
 
 
