@@ -448,6 +448,12 @@ def variants_markdown(table) -> str:
     return "\n".join(lines) + "\n"
 
 
+def _power_law(x, y):
+    """The exponent b and prefactor A of y = A x^b, by least squares in log-log."""
+    b, log_a = np.polyfit(np.log(x), np.log(y), 1)
+    return float(b), float(np.exp(log_a))
+
+
 def thickness_series(runs_by_h: dict, window, relative_to: Path | None = None) -> dict:
     """The mean ridging force against the ice thickness: ``runs_by_h`` maps h (m) to the run
     directories at that h; per h the window statistics of each run (:func:`window_statistics`)
@@ -477,18 +483,17 @@ def thickness_series(runs_by_h: dict, window, relative_to: Path | None = None) -
     if len(rows) > 1:
         h = np.array([r["h"] for r in rows])
         force = np.array([r["mean_F_per_L"] for r in rows])
-        b, log_a = np.polyfit(np.log(h), np.log(force), 1)
-        out.update(exponent=float(b), prefactor_N_per_m_at_1m=float(np.exp(log_a)),
+        b, prefactor = _power_law(h, force)
+        out.update(exponent=b, prefactor_N_per_m_at_1m=prefactor,
                    local_exponents=(np.diff(np.log(force)) / np.diff(np.log(h))).tolist())
         # the same free power law for the depth of the deepest ice (per-h mean) and, where every
         # h has a budget, for each energy term per metre of ridge (positive terms only)
         depth = [-np.mean([st["deepest_ice_m"] for st in r["statistics"]]) for r in rows]
-        out["deepest_ice_exponent"] = float(np.polyfit(np.log(h), np.log(depth), 1)[0])
+        out["deepest_ice_exponent"] = _power_law(h, depth)[0]
         if all("energy_per_metre_J_per_m" in r for r in rows):
             terms = {t: [r["energy_per_metre_J_per_m"][t] for r in rows] for t in rows[0]["energy_per_metre_J_per_m"]}
             terms["put_in"] = [a + b for a, b in zip(terms["W_push"], terms["E_fed"])]
-            out["energy_exponents"] = {t: float(np.polyfit(np.log(h), np.log(v), 1)[0])
-                                       for t, v in terms.items() if min(v) > 0}
+            out["energy_exponents"] = {t: _power_law(h, v)[0] for t, v in terms.items() if min(v) > 0}
     return out
 
 
