@@ -58,7 +58,10 @@ DECKS = {
         ("bonds", "contacts", "heave"), 0.3, 0.05,
         "its force statistics are compared between ridge lengths to a few per cent",
         "one particle layer through the 0.95 m sheet (the plate's D matched by the beam width; "
-        "input_decks/ridge_3d/README.md)",
+        "input_decks/ridge_3d/README.md), not varied: a finer sheet needs a layered lattice the "
+        "deck does not build; the rigid face's particles 0.25 a: at 0.125 a the force "
+        "statistics and the first loading stay within the realisations' spread (the face table "
+        "below)",
         "contacts 0.3 (rubble collisions lose energy as in the paper's restitution); bonds 0.75: "
         "both halved, or raised to 0.6 and 1.0, the mean and std of F/L stay within the two "
         "realisations' range, while halving breaks 2.7 spreads more bonds (the damping table below)"),
