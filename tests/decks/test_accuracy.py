@@ -117,7 +117,9 @@ def test_every_left_out_term_edits_the_deck():
 
 def test_the_ridge_time_step_table_is_rendered_from_its_check(tmp_path):
     """docs/accuracy.md's ridge rows come from timestep_check.json: each statistic's means, its
-    relative change and its change over the spread; without the file it says so."""
+    relative change and its change over the spread; without the file it says so. With a dt/4
+    reference: each step's mean on its realisations, its change from dt/4 and over the spread,
+    the steps' costs and the cheapest step per target."""
     missing = recommend.ridge_timestep_lines(tmp_path / "none.json")
     assert len(missing) == 1 and "not measured" in missing[0]
     check = {"window": [5.0, 20.0], "runs": ["L10_r1", "L10_r2"], "statistics": {
@@ -131,6 +133,22 @@ def test_the_ridge_time_step_table_is_rendered_from_its_check(tmp_path):
     assert "δ = 5–20 m" in lines[0] and "L10_r1, L10_r2" in lines[0]
     assert "| mean_F_per_L | 4000 | 4200 | +5.0% | +0.40 |" in lines
     assert "| broken_bonds | 800 | 800 | +0.0% | – |" in lines
+    assert not any("dt/4" in line for line in lines)
+    # r1 at dt/4 too: 4100 N/m, against 4050 at dt and 4150 at dt/2 on r1, over a spread of 250
+    check["quarter_runs"], check["cpu_s_per_realisation"] = ["L10_r1"], {"dt": 1000.0, "dt/2": 2000.0, "dt/4": 4000.0}
+    check["cheapest_step_per_target"] = {"0.1": "dt", "0.05": "dt", "0.01": None}
+    for key, reference in (("mean_F_per_L", 4100.0), ("broken_bonds", 800.0)):
+        check["statistics"][key]["dt/4"] = {"mean": reference, "against": {
+            label: {"mean_same_runs": reference + shift, "relative_change_from_dt/4": shift / reference,
+                    "change_from_dt/4_over_spread": shift / 250.0 if shift else None}
+            for label, shift in (("dt", -50.0 if key == "mean_F_per_L" else 0.0),
+                                 ("dt/2", 50.0 if key == "mean_F_per_L" else 0.0))}}
+    path.write_text(json.dumps(check))
+    lines = recommend.ridge_timestep_lines(path)
+    assert "| mean_F_per_L | 4100 | 4050 | 4150 | -1.2% (-0.20 spreads) | +1.2% (+0.20 spreads) |" in lines
+    assert "| broken_bonds | 800 | 800 | 800 | +0.0% (– spreads) | +0.0% (– spreads) |" in lines
+    assert any("dt 1000, dt/2 2000, dt/4 4000" in line for line in lines)
+    assert any("10%: dt; 5%: dt; 1%: neither dt nor dt/2." in line for line in lines)
 
 
 def test_the_ridge_variant_tables_are_rendered_from_their_checks(tmp_path):

@@ -111,6 +111,57 @@ def test_timestep_check_compares_realisations_at_dt_and_dt_over_2(tmp_path):
         study.window_statistics(tmp_path / "short" / "L10_r1", (2.0, 10.0))
 
 
+def test_timestep_check_takes_dt_over_4_as_the_reference_on_its_realisations(tmp_path):
+    """Three realisations at dt and dt/2 (means 99, 100, 104 N/m at dt; +1 at dt/2) and two of
+    them at dt/4 (100 and 101): dt/4's mean, 100.5, is compared with the means of r1 and r2 only
+    at dt (99.5) and dt/2 (100.5), the change set against the larger spread of all three; each
+    step's cost is the mean CPU time (loop time x CPU use, 50 %) of its runs pushed to the
+    window's end, without a run pushed beyond it or one with a sitting cut off."""
+    from icedem.ridge import study
+
+    delta = np.arange(0.0, 10.01, 0.01)
+    walls = {"coarse": 100.0, "fine": 200.0, "quarter": 400.0}
+
+    def write_log(rundir, loop):
+        (rundir / "log.1.lammps").write_text(
+            "Loop time of 2e-06 on 1 procs for 0 steps with 9 atoms\n\n90.0% CPU use with 1 MPI tasks x 1 OpenMP threads\n"
+            f"Loop time of {loop} on 1 procs for 1000 steps with 9 atoms\n\n50.0% CPU use with 1 MPI tasks x 1 OpenMP threads\n")
+    for root, level in (("coarse", 0.0), ("fine", 1.0)):
+        for r, shift in ((1, -1.0), (2, 0.0), (3, 4.0)):
+            write_run(tmp_path / root, f"L10_r{r}", delta, 100.0 + level + shift + np.sin(40 * delta),
+                      np.minimum(delta * 10, 50), np.full_like(delta, -1.0))
+            (tmp_path / root / f"L10_r{r}" / "run.json").write_text(json.dumps(
+                {"sittings": [{"wall_s": walls[root] * r}]}))
+            write_log(tmp_path / root / f"L10_r{r}", walls[root] * r)
+    for r, level in ((1, 100.0), (2, 101.0)):
+        write_run(tmp_path / "quarter", f"L10_r{r}", delta, level + np.sin(40 * delta),
+                  np.minimum(delta * 10, 50), np.full_like(delta, -1.0))
+        (tmp_path / "quarter" / f"L10_r{r}" / "run.json").write_text(json.dumps(
+            {"sittings": [{"wall_s": None}] if r == 2 else [{"wall_s": walls["quarter"]}]}))
+        write_log(tmp_path / "quarter" / f"L10_r{r}", walls["quarter"])
+    table = study.timestep_check(tmp_path / "coarse", tmp_path / "fine", (2.0, 10.0), quarter=[tmp_path / "quarter"])
+    mean = table["statistics"]["mean_F_per_L"]
+    assert table["quarter_runs"] == ["L10_r1", "L10_r2"] and table["quarter"] == ["quarter"]
+    assert mean["dt/4"]["mean"] == pytest.approx(100.5, abs=0.02)
+    against = mean["dt/4"]["against"]
+    assert against["dt"]["mean_same_runs"] == pytest.approx(99.5, abs=0.02)
+    assert against["dt"]["change_from_dt/4"] == pytest.approx(-1.0, abs=0.03)
+    assert against["dt/2"]["relative_change_from_dt/4"] == pytest.approx(0.0, abs=3e-4)
+    spread = mean["dt"]["spread"]
+    assert spread == pytest.approx(math.sqrt(7.0), rel=1e-3)          # values 99, 100, 104
+    assert against["dt"]["change_from_dt/4_over_spread"] == pytest.approx(-1.0 / spread, rel=0.03)
+    assert table["cpu_s_per_realisation"] == pytest.approx({"dt": 100.0, "dt/2": 200.0, "dt/4": 200.0}, rel=1e-6)
+    # dt is 1 % off dt/4 in the mean force, dt/2 not at all, the other statistics agree
+    assert study.cheapest_steps(table, (0.02, 0.005)) == {"0.02": "dt", "0.005": "dt/2"}
+    assert study.plot_timestep_check(table, tmp_path / "check.png").stat().st_size > 0
+    write_run(tmp_path / "longer", "L10_r3", np.arange(0.0, 20.01, 0.01), np.ones(2001), np.zeros(2001), -np.ones(2001))
+    (tmp_path / "longer" / "L10_r3" / "run.json").write_text(json.dumps({"sittings": [{"wall_s": 9.0}]}))
+    assert study.cpu_seconds_to(tmp_path / "longer" / "L10_r3", 10.0) is None
+    write_run(tmp_path / "stranger", "L10_r7", delta, np.ones_like(delta), np.zeros_like(delta), -np.ones_like(delta))
+    with pytest.raises(ValueError, match="distinct realisations among"):
+        study.timestep_check(tmp_path / "coarse", tmp_path / "fine", (2.0, 10.0), quarter=[tmp_path / "stranger"])
+
+
 def test_variant_check_against_the_realisations_of_the_same_length(tmp_path):
     """Baseline realisations r1, r2 at L = 10 m (means 99 and 101 N/m) and a partial L = 30 m run
     beside them; a variant of r1 with mean 103 N/m: its change is taken from r1 (+4) and set
@@ -406,10 +457,12 @@ def test_committed_time_step_check_is_that_of_the_committed_records():
         pytest.skip("no committed time-step check")
     table = json.loads(path.read_text())
     extra = [(RESULTS / c, RESULTS / f) for c, f in table.get("extra", [])]
-    again = study.timestep_check(RESULTS / "runs", RESULTS / "runs_half_dt", tuple(table["window"]), extra)
-    assert again["runs"] == table["runs"]
+    quarter = [RESULTS / q for q in table.get("quarter", [])]
+    again = study.timestep_check(RESULTS / "runs", RESULTS / "runs_half_dt", tuple(table["window"]), extra, quarter)
+    assert again["runs"] == table["runs"] and again.get("quarter_runs") == table.get("quarter_runs")
+    assert again["cpu_s_per_realisation"] == pytest.approx(table["cpu_s_per_realisation"], rel=1e-12)
     for key, row in table["statistics"].items():
-        for label in ("dt", "dt/2"):
+        for label in [label for label in ("dt", "dt/2", "dt/4") if label in row]:
             assert again["statistics"][key][label]["values"] == pytest.approx(row[label]["values"], rel=1e-12)
 
 

@@ -121,7 +121,9 @@ RIDGE_TIMESTEP = env.ROOT / "input_decks" / "ridge_3d" / "results" / "timestep_c
 
 def ridge_timestep_lines(path: Path = RIDGE_TIMESTEP) -> list:
     """The ridge's time-step check as a table (mean over realisations at dt and dt/2, the change
-    and the change over the larger spread between realisations), or a line saying it is missing."""
+    and the change over the larger spread between realisations), or a line saying it is missing;
+    where some realisations ran at dt/4 too, a second table against dt/4 on them, the cost of
+    each step, its figure and the cheapest step per error target."""
     import json
 
     if not path.exists():
@@ -139,6 +141,30 @@ def ridge_timestep_lines(path: Path = RIDGE_TIMESTEP) -> list:
         ratio = row["change_over_spread"]
         lines.append(f"| {key} | {row['dt']['mean']:.4g} | {row['dt/2']['mean']:.4g} | "
                      f"{row['relative_change']:+.1%} | {'–' if ratio is None else f'{ratio:+.2f}'} |")
+    if "quarter_runs" not in table:
+        return lines
+    cost = table["cpu_s_per_realisation"]
+    runs = ", ".join(table["quarter_runs"])
+    lines += ["", f"Against dt/4, the reference step, on the realisations run at it ({runs}); CPU "
+              f"seconds per realisation to δ = {hi:g} m: dt {cost['dt']:.0f}, dt/2 {cost['dt/2']:.0f}, "
+              f"dt/4 {cost['dt/4']:.0f} (loop time x CPU use from the logs; one core each). A change "
+              "below one spread between realisations is not resolved by these runs:", "",
+              "| statistic | dt/4 | dt | dt/2 | dt against dt/4 | dt/2 against dt/4 |",
+              "|---|---|---|---|---|---|"]
+    for key, row in table["statistics"].items():
+        against = row["dt/4"]["against"]
+
+        def cell(label):
+            ratio = against[label]["change_from_dt/4_over_spread"]
+            return (f"{against[label]['relative_change_from_dt/4']:+.1%}"
+                    f" ({'–' if ratio is None else f'{ratio:+.2f}'} spreads)")
+        lines.append(f"| {key} | {row['dt/4']['mean']:.4g} | {against['dt']['mean_same_runs']:.4g} | "
+                     f"{against['dt/2']['mean_same_runs']:.4g} | {cell('dt')} | {cell('dt/2')} |")
+    cheapest = table["cheapest_step_per_target"]
+    lines += ["", "The cheapest step whose mean and std of F/L, broken bonds and deepest ice all "
+              "lie within the target of dt/4's: " + "; ".join(
+                  f"{float(t):.0%}: {step or 'neither dt nor dt/2'}" for t, step in cheapest.items()) + ".",
+              "", "![ridge time step](../input_decks/ridge_3d/results/timestep_check.png)"]
     return lines
 
 

@@ -5,7 +5,7 @@
     python -m icedem.ridge study --size full --lengths 10 --only 1 --thickness 1.5 --set delta_stop 20
     python -m icedem.ridge status input_decks/ridge_3d/results/runs
     python -m icedem.ridge analyse input_decks/ridge_3d/results/runs --window 30 60
-    python -m icedem.ridge timestep --window 5 20     # runs/ at dt against runs_half_dt/ at dt/2
+    python -m icedem.ridge timestep --window 5 20 --quarter results/runs_quarter_dt   # dt, dt/2 and dt/4
     python -m icedem.ridge thickness 0.95=results/runs 1.5=results/thickness/h1.5   # F/L against h
     python -m icedem.ridge variants periodic=results/periodic/L10_r1   # one setting changed, against runs/
     python -m icedem.ridge repose --mu-r 0 0.1 0.3      # slope angles of the rubble (in.repose)
@@ -105,7 +105,7 @@ def main(argv=None) -> int:
     ana.add_argument("--window", type=float, nargs=2, default=(30.0, 60.0), metavar=("LO", "HI"),
                      help="window of ice pushed for the force statistics (m; default 30 60, the study's)")
     ana.add_argument("--figures", type=Path, default=RESULTS, help="where figures and tables go")
-    ts = sub.add_parser("timestep", help="the reported statistics at dt against dt/2, over realisations")
+    ts = sub.add_parser("timestep", help="the reported statistics at dt, dt/2 and dt/4, over realisations")
     ts.add_argument("coarse", type=Path, nargs="?", default=RESULTS / "runs",
                     help="directory of the runs at the deck's dt (default results/runs)")
     ts.add_argument("fine", type=Path, nargs="?", default=RESULTS / "runs_half_dt",
@@ -114,6 +114,8 @@ def main(argv=None) -> int:
                     help="window of ice pushed (m; default 5 20: from a formed ridge to the check's δ = 20 m)")
     ts.add_argument("--extra", type=Path, nargs=2, action="append", default=[], metavar=("COARSE", "FINE"),
                     help="two more directories of realisations at dt and at dt/2 (repeatable)")
+    ts.add_argument("--quarter", type=Path, action="append", default=[], metavar="DIR",
+                    help="a directory of some of these realisations at dt/4, the reference step (repeatable)")
     ts.add_argument("--out", type=Path, default=RESULTS / "timestep_check.json",
                     help="where the table goes (JSON; default results/timestep_check.json)")
     th = sub.add_parser("thickness", help="the mean ridging force against the ice thickness")
@@ -190,12 +192,20 @@ def main(argv=None) -> int:
         import json
 
         from icedem.ridge import study as study_analysis
-        table = study_analysis.timestep_check(args.coarse, args.fine, tuple(args.window), args.extra)
+        table = study_analysis.timestep_check(args.coarse, args.fine, tuple(args.window), args.extra, args.quarter)
         args.out.write_text(json.dumps(table, indent=1))
         for key, row in table["statistics"].items():
-            print(f"{key}: dt {row['dt']['mean']:.4g}, dt/2 {row['dt/2']['mean']:.4g} "
-                  f"(change {row['change']:+.3g}, {row['change_over_spread'] or float('nan'):+.2f} spreads)")
+            line = (f"{key}: dt {row['dt']['mean']:.4g}, dt/2 {row['dt/2']['mean']:.4g} "
+                    f"(change {row['change']:+.3g}, {row['change_over_spread'] or float('nan'):+.2f} spreads)")
+            if "dt/4" in row:
+                against = row["dt/4"]["against"]
+                line += (f"; dt/4 {row['dt/4']['mean']:.4g} on {', '.join(table['quarter_runs'])}, where dt "
+                         f"{against['dt']['relative_change_from_dt/4']:+.1%}, dt/2 {against['dt/2']['relative_change_from_dt/4']:+.1%}")
+            print(line)
         print(f"wrote {args.out}")
+        if "quarter_runs" in table:
+            print(f"cheapest step per error target: {table['cheapest_step_per_target']}")
+            print(f"wrote {study_analysis.plot_timestep_check(table, args.out.with_suffix('.png'))}")
         return 0
     if args.command == "thickness":
         import json

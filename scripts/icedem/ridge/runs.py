@@ -157,6 +157,22 @@ def wall_time(meta: dict) -> float:
     return sum(s["wall_s"] for s in meta["sittings"] if s["wall_s"] is not None)
 
 
+def cpu_time(rundir: Path) -> float:
+    """CPU seconds of a run's sittings, summed from its logs: each run's loop time times its
+    CPU use (LAMMPS's "Loop time of T" and "P% CPU use" lines). Unlike the wall time it does not
+    grow when other work shares the machine's cores."""
+    total = 0.0
+    for log in sorted(rundir.glob("log.*.lammps")):
+        loop = None
+        for line in log.read_text(errors="replace").splitlines():
+            if line.startswith("Loop time of "):
+                loop = float(line.split()[3])
+            elif "% CPU use with" in line and loop is not None:
+                total += loop * float(line.split("%")[0]) / 100.0
+                loop = None
+    return total
+
+
 def status(root: Path) -> list:
     """Where each run under ``root`` stands: delta reached of delta, wall time, checkpoint."""
     rows = []

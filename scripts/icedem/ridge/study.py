@@ -317,38 +317,124 @@ def _relative_to_results(path: Path, runs_root: Path) -> str:
     return os.path.relpath(Path(path).resolve(), Path(runs_root).resolve().parent)
 
 
-def timestep_check(coarse_root: Path, fine_root: Path, window, extra=()) -> dict:
+def cpu_seconds_to(rundir: Path, hi: float) -> float | None:
+    """A run's CPU seconds to delta = ``hi`` (runs.cpu_time), when it was pushed to ``hi`` and
+    no further in sittings that all finished (run.json); otherwise None, since its time does not
+    measure that push."""
+    sittings = _meta(rundir).get("sittings", [])
+    if not sittings or any(s["wall_s"] is None for s in sittings) or abs(runs.delta_reached(rundir) - hi) > 0.05:
+        return None
+    return runs.cpu_time(rundir)
+
+
+def timestep_check(coarse_root: Path, fine_root: Path, window, extra=(), quarter=()) -> dict:
     """The statistics the study reports, per realisation, at the deck's dt (runs under
     ``coarse_root``) and at dt/2 (the same realisations under ``fine_root``) over ``window``:
     per dt the mean over realisations and their spread (std between realisations), and the
     change from dt to dt/2 against that spread. Runs differ step by step once ice breaks, so
     the distributions, not the records, are compared. ``extra``: further (coarse, fine) pairs of
-    directories holding more realisations (e.g. ones not pushed the study's whole way)."""
+    directories holding more realisations (e.g. ones not pushed the study's whole way).
+    ``quarter``: directories of some of these realisations at dt/4; each statistic then also gets
+    their values, and the means at dt and dt/2 of the same realisations, each step's change
+    from dt/4 (the finest step, taken as the reference) and that change over the larger spread
+    between realisations, and per error target the cheapest step (:func:`cheapest_steps`). Each step's cost per realisation is the mean CPU time of its runs
+    pushed to the window's end (:func:`cpu_seconds_to`)."""
     out = {"window": list(window), "statistics": {}}
     pairs = [(Path(coarse_root), Path(fine_root))] + [(Path(c), Path(f)) for c, f in extra]
-    runs = [(coarse / p.parent.name, fine / p.parent.name)
-            for coarse, fine in pairs for p in sorted(fine.glob("*/run.json"))]
-    names = [c.name for c, _ in runs]
+    paired = [(coarse / p.parent.name, fine / p.parent.name)
+             for coarse, fine in pairs for p in sorted(fine.glob("*/run.json"))]
+    names = [c.name for c, _ in paired]
     if len(set(names)) != len(names):
         raise ValueError(f"a realisation appears twice among the runs: {sorted(names)}")
-    per = {"dt": [window_statistics(c, window) for c, _ in runs],
-           "dt/2": [window_statistics(f, window) for _, f in runs]}
+    finest = [p.parent for q in quarter for p in sorted(Path(q).glob("*/run.json"))]
+    finest_names = [d.name for d in finest]
+    if len(set(finest_names)) != len(finest_names) or not set(finest_names) <= set(names):
+        raise ValueError(f"the dt/4 runs {finest_names} must be distinct realisations among {names}")
+    per = {"dt": [window_statistics(c, window) for c, _ in paired],
+           "dt/2": [window_statistics(f, window) for _, f in paired]}
     out["runs"] = names
     out["extra"] = [[_relative_to_results(c, coarse_root), _relative_to_results(f, coarse_root)]
                     for c, f in pairs[1:]]
+    levels = {"dt": [c for c, _ in paired], "dt/2": [f for _, f in paired]}
+    if finest:
+        per["dt/4"] = [window_statistics(d, window) for d in finest]
+        levels["dt/4"] = finest
+        out["quarter"] = [_relative_to_results(Path(q), coarse_root) for q in quarter]
+        out["quarter_runs"] = finest_names
+    timed = {label: [t for t in (cpu_seconds_to(d, window[1]) for d in dirs) if t is not None]
+             for label, dirs in levels.items()}
+    out["cpu_s_per_realisation"] = {label: float(np.mean(t)) if t else None for label, t in timed.items()}
     for key in per["dt"][0]:
         row = {}
         for label, stats in per.items():
             values = np.array([s[key] for s in stats], dtype=float)
             row[label] = {"values": values.tolist(), "mean": float(values.mean()),
                           "spread": float(values.std(ddof=1)) if len(values) > 1 else None}
-        change = row["dt/2"]["mean"] - row["dt"]["mean"]
         spreads = [row[k]["spread"] for k in ("dt", "dt/2") if row[k]["spread"] is not None]
+        largest = max(spreads) if spreads and max(spreads) > 0 else None
+        change = row["dt/2"]["mean"] - row["dt"]["mean"]
         row["change"] = change
         row["relative_change"] = change / row["dt"]["mean"] if row["dt"]["mean"] else None
-        row["change_over_spread"] = change / max(spreads) if spreads and max(spreads) > 0 else None
+        row["change_over_spread"] = change / largest if largest else None
+        if finest:
+            same = [names.index(n) for n in finest_names]
+            reference = row["dt/4"]["mean"]
+            row["dt/4"]["against"] = {}
+            for label in ("dt", "dt/2"):
+                mean_same = float(np.mean([row[label]["values"][k] for k in same]))
+                diff = mean_same - reference
+                row["dt/4"]["against"][label] = {
+                    "mean_same_runs": mean_same, "change_from_dt/4": diff,
+                    "relative_change_from_dt/4": diff / reference if reference else None,
+                    "change_from_dt/4_over_spread": diff / largest if largest else None}
         out["statistics"][key] = row
+    if finest:
+        out["cheapest_step_per_target"] = cheapest_steps(out)
     return out
+
+
+#: the statistics of the time-step check's error-against-cost figure and its table of targets
+TIMESTEP_HEADLINES = ("mean_F_per_L", "std_F_per_L", "broken_bonds", "deepest_ice_m")
+
+
+def cheapest_steps(table, targets=(0.10, 0.05, 0.01)) -> dict:
+    """Per error target, the coarsest step of the time-step check whose every headline statistic
+    lies within the target of dt/4's on the same realisations (None where dt/2 does not)."""
+    out = {}
+    for target in targets:
+        meets = [label for label in ("dt", "dt/2") if all(
+            abs(table["statistics"][key]["dt/4"]["against"][label]["relative_change_from_dt/4"]) <= target
+            for key in TIMESTEP_HEADLINES)]
+        out[f"{target:g}"] = meets[0] if meets else None
+    return out
+
+
+def plot_timestep_check(table, path: Path) -> Path:
+    """Each headline statistic's relative change from dt/4 against the CPU time per realisation,
+    log-log, each point labelled with its step; dotted, the statistic's spread between
+    realisations over its mean, below which two realisations per step cannot resolve a change."""
+    plt = pyplot()
+    fig, ax = plt.subplots(figsize=(6.4, 4.4))
+    cost = table["cpu_s_per_realisation"]
+    for key, colour in zip(TIMESTEP_HEADLINES, ("C0", "C1", "C2", "C3")):
+        row = table["statistics"][key]
+        errors = [abs(row["dt/4"]["against"][label]["relative_change_from_dt/4"]) for label in ("dt", "dt/2")]
+        ax.loglog([cost["dt"], cost["dt/2"]], errors, "o-", color=colour, label=key)
+        for label, err in zip(("dt", "dt/2"), errors):
+            ax.annotate(label, (cost[label], err), textcoords="offset points", xytext=(4, 4), fontsize=8)
+        spread = max(row[k]["spread"] for k in ("dt", "dt/2")) / abs(row["dt/4"]["mean"])
+        ax.axhline(spread, color=colour, ls=":", lw=1)
+    ax.axvline(cost["dt/4"], color="0.5", lw=1)
+    ax.annotate("dt/4 (reference)", (cost["dt/4"], ax.get_ylim()[0]), textcoords="offset points",
+                xytext=(-4, 6), fontsize=8, rotation=90, ha="right", va="bottom")
+    lo, hi = table["window"]
+    ax.set_xlabel(f"CPU time per realisation to δ = {hi:g} m (s)")
+    ax.set_ylabel("relative change from dt/4")
+    ax.set_title(f"ridge_3d, L = 10 m, δ = {lo:g}–{hi:g} m, realisations {', '.join(table['quarter_runs'])}\n"
+                 "dotted: spread between realisations over the mean", fontsize=9)
+    ax.legend(fontsize=7, loc="lower left")
+    ax.grid(alpha=0.3, which="both")
+    return save_figure(fig, path, dpi=110)
 
 
 def variant_check(base_root: Path, variants: dict, window) -> dict:
