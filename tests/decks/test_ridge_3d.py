@@ -94,11 +94,17 @@ def test_resumed_run_matches_the_uninterrupted_one(tiny_runs, tmp_path):
     for the next 0.3 m (measured: 2e-12; the restarted run sums its forces in another order,
     a round-off difference), with the same broken bonds; the difference then grows through
     the later failures (measured: 1e-10 by 2.2 m, 1.5 % at 3.2 m), as any round-off does in a chaotic
-    failure sequence. The resumed record has no gap or repeated step."""
+    failure sequence. The resumed record has no gap or repeated step. Between the sittings the
+    run is parked and its restart file, dumps and deck copy deleted, as in a fresh checkout of
+    the committed run: the second sitting unparks them."""
     _, serial, _ = tiny_runs
     rundir = tmp_path / "resumed"
     ridge.run_one(rundir, TINY_L, "tiny", extra={"delta_stop": 1.6})
     assert ridge.read_force(rundir)["delta"][-1] == pytest.approx(1.6)
+    parked = {p.name for p in ridge.runs.park(rundir)}
+    assert {"ridge.restart.final.xz", "in.ridge_3d.xz"} <= parked
+    for name in parked:
+        (rundir / name[:-len(".xz")]).unlink()
     ridge.run_one(rundir, TINY_L, "tiny")
     meta = json.loads((rundir / "run.json").read_text())
     assert [s["resumed_from"] for s in meta["sittings"]] == [None, "ridge.restart.final"]

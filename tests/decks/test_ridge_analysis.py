@@ -230,6 +230,37 @@ def test_resumed_record_supersedes_what_the_interrupted_sitting_wrote_past_its_c
     assert rec["F_per_L"].tolist() == [0, 1, 2, 3, 104, 105, 106, 107, 108]
 
 
+def test_a_parked_run_comes_back_byte_for_byte_and_parks_again_without_rewriting(tmp_path):
+    """park compresses the newest restart file, the dumps and the deck copy into parked/*.xz and
+    leaves the committed records alone; with the originals gone (a fresh checkout) unpark
+    restores them byte for byte, and parking again rewrites nothing until a sitting changes a
+    file; once a final restart file supersedes the chunk, the parked chunk is dropped."""
+    import os
+
+    from icedem.ridge import runs
+
+    d = tmp_path / "L30_r1"
+    d.mkdir()
+    rng = np.random.default_rng(1)
+    files = {"ridge.restart.chunk": bytes(1_000_000) + rng.bytes(1000), "ridge.0.lammpstrj": b"ITEM: TIMESTEP\n0\n" * 500,
+             "ridge_geo.0.lammpstrj": b"ITEM: TIMESTEP\n0\n", "in.ridge_3d": b"units si\n"}
+    for name, data in files.items():
+        (d / name).write_bytes(data)
+    (d / "ridge_force.txt").write_text("# step\n")
+    written = runs.park(d)
+    assert sorted(p.name for p in written) == sorted(f"{name}.xz" for name in files)
+    assert (d / "parked" / "ridge.restart.chunk.xz").stat().st_size < 20_000      # zeros compress
+    for name in files:
+        (d / name).unlink()
+    assert sorted(p.name for p in runs.unpark(d)) == sorted(files)
+    assert all((d / name).read_bytes() == data for name, data in files.items())
+    assert runs.unpark(d) == [] and runs.park(d) == []
+    (d / "ridge.restart.final").write_bytes(b"final")
+    os.utime(d / "ridge.restart.final", (2e9, 2e9))
+    assert [p.name for p in runs.park(d)] == ["ridge.restart.final.xz"]
+    assert not (d / "parked" / "ridge.restart.chunk.xz").exists()
+
+
 def write_dump(path, frames, box_y=5.0):
     """A LAMMPS text dump, wrapped x y z with image flags: frames [(step, [(id, x, y, z, iy, vx), ...])]."""
     lines = []

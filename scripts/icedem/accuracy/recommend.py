@@ -57,9 +57,11 @@ DECKS = {
     "ridge_3d": DeckAdvice(
         ("bonds", "contacts", "heave"), 0.3, 0.05,
         "its force statistics are compared between ridge lengths to a few per cent",
-        "one particle layer through the 0.95 m sheet (the plate's D matched by the beam width; "
-        "input_decks/ridge_3d/README.md), not varied: a finer sheet needs a layered lattice the "
-        "deck does not build; the rigid face's particles 0.25 a: at 0.125 a the force "
+        "one particle layer through the 0.95 m sheet, a = h, the study's mean beam length h "
+        "(its Table 1; the plate's D matched by the beam width, input_decks/ridge_3d/README.md): "
+        "the spacing sets the size of the rubble's blocks, so it is part of the study's model, "
+        "not a refinement of it, and is not varied (a finer sheet would also need a layered "
+        "lattice the deck does not build); the rigid face's particles 0.25 a: at 0.125 a the force "
         "statistics and the first loading stay within the realisations' spread (the face table "
         "below)",
         "contacts 0.3 (rubble collisions lose energy as in the paper's restitution); bonds 0.75: "

@@ -1,9 +1,10 @@
-"""Command line of the ridge study: ``python -m icedem.ridge {study,status,analyse,timestep,thickness,variants,repose}``.
+"""Command line of the ridge study: ``python -m icedem.ridge {study,status,park,analyse,timestep,thickness,variants,repose}``.
 
     python -m icedem.ridge study --size full --lengths 10 --realisations 2 --nice 10
     python -m icedem.ridge study --size full --lengths 10 --only 2     # one realisation, e.g. beside another
     python -m icedem.ridge study --size full --lengths 10 --only 1 --thickness 1.5 --set delta_stop 20
     python -m icedem.ridge status input_decks/ridge_3d/results/runs
+    python -m icedem.ridge park input_decks/ridge_3d/results/runs     # before committing unfinished runs
     python -m icedem.ridge analyse input_decks/ridge_3d/results/runs --window 30 60
     python -m icedem.ridge timestep --window 5 20 --quarter results/runs_quarter_dt   # dt, dt/2 and dt/4
     python -m icedem.ridge thickness 0.95=results/runs 1.5=results/thickness/h1.5   # F/L against h
@@ -44,6 +45,8 @@ def _study(args) -> int:
             if runs.delta_reached(rundir) >= target - 1e-9:
                 print(f"ridge_3d: {rundir.name} already at delta = {target:g} m", flush=True)
                 continue
+            if (rundir / "run.json").exists():
+                runs.unpark(rundir)
             cp = runs.checkpoint(rundir) if (rundir / "run.json").exists() else None
             print(f"ridge_3d: {rundir.name}: L = {length:g} m, realisation {r} (seed {runs.seed_of(r)}), "
                   f"size {args.size}, {'resuming from ' + cp.name if cp else 'fresh'}; progress: "
@@ -58,8 +61,22 @@ def _study(args) -> int:
 def _status(args) -> int:
     for row in runs.status(args.root):
         eta = f", ETA {row['eta_s'] / 3600:.1f} h at this rate" if row["eta_s"] else ""
+        parked = f", parked {row['parked']}" if row["parked"] else ""
         print(f"{row['run']}: delta {row['delta_reached']:.2f} of {row['delta']:g} m, "
-              f"{row['wall_s'] / 3600:.2f} h so far, checkpoint {row['checkpoint']}{eta}")
+              f"{row['wall_s'] / 3600:.2f} h so far, checkpoint {row['checkpoint']}{parked}{eta}")
+    return 0
+
+
+def _park(args) -> int:
+    found = sorted(p.parent for p in Path(args.root).glob("*/run.json"))
+    if not found:
+        print(f"ridge_3d: no runs (*/run.json) under {args.root}", file=sys.stderr)
+        return 1
+    for rundir in found:
+        written = runs.park(rundir)
+        total = sum(p.stat().st_size for p in (rundir / runs.PARKED).glob("*.xz"))
+        print(f"{rundir.name}: {len(written)} file(s) parked anew, {total / 1e6:.2f} MB in {rundir / runs.PARKED}")
+    print("commit the parked/ directories with the runs' records; python -m icedem.ridge study resumes from them")
     return 0
 
 
@@ -98,6 +115,9 @@ def main(argv=None) -> int:
                        help="override a deck variable, e.g. --set mu_r 0.2")
     st = sub.add_parser("status", help="where each run stands (delta reached, wall time, ETA)")
     st.add_argument("root", type=Path, nargs="?", default=RESULTS / "runs",
+                    help="directory of the runs (default results/runs)")
+    pk = sub.add_parser("park", help="compress each run's restart file, dumps and deck copy for committing")
+    pk.add_argument("root", type=Path, nargs="?", default=RESULTS / "runs",
                     help="directory of the runs (default results/runs)")
     ana = sub.add_parser("analyse", help="statistics, figures and tables of the runs")
     ana.add_argument("root", type=Path, nargs="?", default=RESULTS / "runs",
@@ -188,6 +208,8 @@ def main(argv=None) -> int:
         return _study(args)
     if args.command == "status":
         return _status(args)
+    if args.command == "park":
+        return _park(args)
     if args.command == "timestep":
         import json
 

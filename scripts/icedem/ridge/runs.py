@@ -7,11 +7,20 @@ per sitting), ``ridge.restart.chunk`` (the checkpoint written after every feed o
 ``ridge.restart.final``, ``in.ridge_3d`` (the deck as it was at the first sitting, which every
 later sitting runs) and ``run.json`` (the variables, and the wall time of every sitting).
 Calling :func:`run_one` again on that directory continues the run from its newest restart file.
+
+The restart files, dumps and deck copy are not committed (a restart file is tens of MB, mostly
+unused bond slots). A run that must go on in another checkout is parked (:func:`park`): they
+are compressed into ``parked/<name>.xz`` (about 1/150 of the restart file), which is
+committed, and :func:`run_one` and the analysis unpark them (:func:`unpark`) where the
+originals are missing. A dump of a finished sitting is never rewritten, so parking it again
+gives the same bytes.
 """
 
 from __future__ import annotations
 
 import json
+import lzma
+import os
 import shutil
 import time
 from dataclasses import dataclass
@@ -21,6 +30,9 @@ from icedem import deck, lattice
 
 DECK = deck.path("ridge_3d")
 CHECKPOINTS = ("ridge.restart.final", "ridge.restart.chunk")
+PARKED = "parked"
+#: what a run needs, beyond its committed records, to resume and to be analysed
+PARKED_PATTERNS = ("ridge.*.lammpstrj", "ridge_geo.*.lammpstrj", DECK.name)
 
 # Sizes: floe length, length simulated at a time (the far end is fed in), ice pushed, output
 # intervals (steps of the deck's default dt = 5e-5 s: 12500 steps = 0.1 m pushed). The 30 m
@@ -84,6 +96,52 @@ def checkpoint(rundir: Path) -> Path | None:
     return max(found, key=lambda p: p.stat().st_mtime) if found else None
 
 
+def park(rundir: Path) -> list:
+    """Compress a run's newest restart file, its dumps and its deck copy into
+    ``rundir/parked/<name>.xz`` (skipping those already parked since they last changed), and
+    drop parked restart files it no longer resumes from; returns the files written."""
+    rundir = Path(rundir)
+    newest = checkpoint(rundir)
+    sources = sorted({p for pattern in PARKED_PATTERNS for p in rundir.glob(pattern)})
+    sources += [newest] if newest else []
+    target = rundir / PARKED
+    target.mkdir(exist_ok=True)
+    written = []
+    for src in sources:
+        dest = target / f"{src.name}.xz"
+        if dest.exists() and dest.stat().st_mtime >= src.stat().st_mtime:
+            continue
+        partial = dest.with_suffix(".xz.partial")
+        with open(src, "rb") as fin, lzma.open(partial, "wb", preset=6) as fout:
+            shutil.copyfileobj(fin, fout, 1 << 20)
+        partial.replace(dest)
+        written.append(dest)
+    for name in CHECKPOINTS:
+        stale = target / f"{name}.xz"
+        if stale.exists() and (newest is None or name != newest.name):
+            stale.unlink()
+    return written
+
+
+def unpark(rundir: Path) -> list:
+    """Decompress each of a run's parked files (``parked/<name>.xz``) whose original is
+    missing (a fresh checkout); returns the files restored."""
+    rundir = Path(rundir)
+    restored = []
+    for src in sorted((rundir / PARKED).glob("*.xz")):
+        dest = rundir / src.name[:-len(".xz")]
+        if dest.exists():
+            continue
+        partial = dest.with_name(dest.name + ".partial")
+        with lzma.open(src, "rb") as fin, open(partial, "wb") as fout:
+            shutil.copyfileobj(fin, fout, 1 << 20)
+        partial.replace(dest)
+        # as old as its parked copy, so that parking again skips it until a sitting changes it
+        os.utime(dest, (src.stat().st_atime, src.stat().st_mtime))
+        restored.append(dest)
+    return restored
+
+
 def variables_for(length: float, size: str, realisation: int = 1, params: DeckParams | None = None,
                   extra: dict | None = None) -> dict:
     params = params or DeckParams()
@@ -107,6 +165,8 @@ def run_one(rundir: Path, length: float, size: str, realisation: int = 1, nprocs
     variables = variables_for(length, size, realisation, params, extra)
     meta_file = rundir / "run.json"
     meta = json.loads(meta_file.read_text()) if meta_file.exists() and not fresh else None
+    if meta:
+        unpark(rundir)
     start = checkpoint(rundir) if meta else None
     if meta and start is not None:
         changed = {k: (meta["variables"].get(k), v) for k, v in variables.items()
@@ -117,6 +177,7 @@ def run_one(rundir: Path, length: float, size: str, realisation: int = 1, nprocs
     else:
         for old in list(rundir.glob("ridge.*")) + list(rundir.glob("ridge_*")) + list(rundir.glob("log.*")):
             old.unlink()
+        shutil.rmtree(rundir / PARKED, ignore_errors=True)
         # the run keeps its own copy of the deck: a sitting resumed later runs the same input
         # (LAMMPS re-reads its input file at every loop of the deck's chunks)
         shutil.copyfile(DECK, rundir / DECK.name)
@@ -183,8 +244,9 @@ def status(root: Path) -> list:
         wall = wall_time(meta)
         target = float(meta["variables"]["delta"])
         cp = checkpoint(rundir)
+        parked = [p.name for p in (rundir / PARKED).glob("ridge.restart.*.xz")]
         rows.append({"run": rundir.name, "L": meta["L"], "realisation": meta["realisation"],
                      "delta_reached": reached, "delta": target, "wall_s": wall,
-                     "checkpoint": cp.name if cp else None,
+                     "checkpoint": cp.name if cp else None, "parked": parked[0] if parked else None,
                      "eta_s": wall * (target - reached) / reached if reached > 0 else None})
     return rows

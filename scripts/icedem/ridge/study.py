@@ -168,6 +168,7 @@ def per_length(entries) -> list:
 
 
 def analyse(root: Path, window=(30.0, 60.0), figures: Path | None = None) -> dict:
+    """The study's statistics (summary.json), rest tables and figures of every run under ``root``."""
     root = Path(root)
     figures = Path(figures or root.parent)
     rundirs = sorted(p.parent for p in root.glob("*/run.json") if (p.parent / "ridge_force.txt").exists())
@@ -175,6 +176,7 @@ def analyse(root: Path, window=(30.0, 60.0), figures: Path | None = None) -> dic
         raise FileNotFoundError(f"no ridge_3d runs (run.json and ridge_force.txt) under {root}")
     entries = []
     for rundir in rundirs:
+        runs.unpark(rundir)     # the dumps of a run parked in another checkout
         entry = run_summary(rundir, window)
         rest = rest_summary(rundir, figures / f"rest_{rundir.name}.txt")
         if rest is not None:
