@@ -135,20 +135,20 @@ def test_the_ridge_time_step_table_is_rendered_from_its_check(tmp_path):
     assert "| broken_bonds | 800 | 800 | +0.0% | – |" in lines
     assert not any("dt/4" in line for line in lines)
     # r1 at dt/4 too: 4100 N/m, against 4050 at dt and 4150 at dt/2 on r1, over a spread of 250
-    check["quarter_runs"], check["cpu_s_per_realisation"] = ["L10_r1"], {"dt": 1000.0, "dt/2": 2000.0, "dt/4": 4000.0}
-    check["cheapest_step_per_target"] = {"0.1": "dt", "0.05": "dt", "0.01": None}
+    check["quarter_runs"], check["cpu_s"] = ["L10_r1"], {"dt": {"L10_r3": 1000.0}, "dt/2": {}, "dt/4": {"L10_r1": 4000.0}}
+    check["cheapest_step_per_target"] = {"0.1": "dt", "0.05": None, "0.01": "unresolved"}
     for key, reference in (("mean_F_per_L", 4100.0), ("broken_bonds", 800.0)):
-        check["statistics"][key]["dt/4"] = {"mean": reference, "against": {
+        check["statistics"][key]["dt/4"] = {"mean": reference, "relative_uncertainty": 0.02 if reference > 1000 else None, "against": {
             label: {"mean_same_runs": reference + shift, "relative_change_from_dt/4": shift / reference,
                     "change_from_dt/4_over_spread": shift / 250.0 if shift else None}
             for label, shift in (("dt", -50.0 if key == "mean_F_per_L" else 0.0),
                                  ("dt/2", 50.0 if key == "mean_F_per_L" else 0.0))}}
     path.write_text(json.dumps(check))
     lines = recommend.ridge_timestep_lines(path)
-    assert "| mean_F_per_L | 4100 | 4050 | 4150 | -1.2% (-0.20 spreads) | +1.2% (+0.20 spreads) |" in lines
-    assert "| broken_bonds | 800 | 800 | 800 | +0.0% (– spreads) | +0.0% (– spreads) |" in lines
-    assert any("dt 1000, dt/2 2000, dt/4 4000" in line for line in lines)
-    assert any("10%: dt; 5%: dt; 1%: neither dt nor dt/2." in line for line in lines)
+    assert "| mean_F_per_L | 4100 | 4050 | 4150 | -1.2% (-0.20 spreads) | +1.2% (+0.20 spreads) | 2.0% |" in lines
+    assert "| broken_bonds | 800 | 800 | 800 | +0.0% (– spreads) | +0.0% (– spreads) | – |" in lines
+    assert any("dt 1000 (L10_r3); dt/2 not timed; dt/4 4000 (L10_r1)" in line for line in lines)
+    assert any("10 %: dt; 5 %: neither dt nor dt/2; 1 %: unresolved." in line for line in lines)
 
 
 def test_the_ridge_variant_tables_are_rendered_from_their_checks(tmp_path):

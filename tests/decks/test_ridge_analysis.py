@@ -122,10 +122,11 @@ def test_timestep_check_takes_dt_over_4_as_the_reference_on_its_realisations(tmp
     delta = np.arange(0.0, 10.01, 0.01)
     walls = {"coarse": 100.0, "fine": 200.0, "quarter": 400.0}
 
-    def write_log(rundir, loop):
+    def write_log(rundir, loop, tasks=1):
         (rundir / "log.1.lammps").write_text(
             "Loop time of 2e-06 on 1 procs for 0 steps with 9 atoms\n\n90.0% CPU use with 1 MPI tasks x 1 OpenMP threads\n"
-            f"Loop time of {loop} on 1 procs for 1000 steps with 9 atoms\n\n50.0% CPU use with 1 MPI tasks x 1 OpenMP threads\n")
+            f"Loop time of {loop / tasks} on {tasks} procs for 1000 steps with 9 atoms\n\n"
+            f"50.0% CPU use with {tasks} MPI tasks x 1 OpenMP threads\n")
     for root, level in (("coarse", 0.0), ("fine", 1.0)):
         for r, shift in ((1, -1.0), (2, 0.0), (3, 4.0)):
             write_run(tmp_path / root, f"L10_r{r}", delta, 100.0 + level + shift + np.sin(40 * delta),
@@ -138,7 +139,7 @@ def test_timestep_check_takes_dt_over_4_as_the_reference_on_its_realisations(tmp
                   np.minimum(delta * 10, 50), np.full_like(delta, -1.0))
         (tmp_path / "quarter" / f"L10_r{r}" / "run.json").write_text(json.dumps(
             {"sittings": [{"wall_s": None}] if r == 2 else [{"wall_s": walls["quarter"]}]}))
-        write_log(tmp_path / "quarter" / f"L10_r{r}", walls["quarter"])
+        write_log(tmp_path / "quarter" / f"L10_r{r}", walls["quarter"], tasks=2)   # 2 ranks: the same CPU time
     table = study.timestep_check(tmp_path / "coarse", tmp_path / "fine", (2.0, 10.0), quarter=[tmp_path / "quarter"])
     mean = table["statistics"]["mean_F_per_L"]
     assert table["quarter_runs"] == ["L10_r1", "L10_r2"] and table["quarter"] == ["quarter"]
@@ -151,8 +152,11 @@ def test_timestep_check_takes_dt_over_4_as_the_reference_on_its_realisations(tmp
     assert spread == pytest.approx(math.sqrt(7.0), rel=1e-3)          # values 99, 100, 104
     assert against["dt"]["change_from_dt/4_over_spread"] == pytest.approx(-1.0 / spread, rel=0.03)
     assert table["cpu_s_per_realisation"] == pytest.approx({"dt": 100.0, "dt/2": 200.0, "dt/4": 200.0}, rel=1e-6)
-    # dt is 1 % off dt/4 in the mean force, dt/2 not at all, the other statistics agree
-    assert study.cheapest_steps(table, (0.02, 0.005)) == {"0.02": "dt", "0.005": "dt/2"}
+    assert table["cpu_s"]["dt/4"] == pytest.approx({"L10_r1": 200.0}, rel=1e-6)
+    # dt is 1 % off dt/4 in the mean force, dt/2 not at all, the other statistics agree; the
+    # mean's spread, sqrt(7) N/m, makes a change known to 2.6 % at best: finer targets are not resolved
+    assert study.cheapest_steps(table, (0.05, 0.02)) == {"0.05": "dt", "0.02": "unresolved"}
+    assert mean["dt/4"]["relative_uncertainty"] == pytest.approx(math.sqrt(7.0) / 100.5, rel=1e-3)
     assert study.plot_timestep_check(table, tmp_path / "check.png").stat().st_size > 0
     write_run(tmp_path / "longer", "L10_r3", np.arange(0.0, 20.01, 0.01), np.ones(2001), np.zeros(2001), -np.ones(2001))
     (tmp_path / "longer" / "L10_r3" / "run.json").write_text(json.dumps({"sittings": [{"wall_s": 9.0}]}))
@@ -233,8 +237,10 @@ def test_resumed_record_supersedes_what_the_interrupted_sitting_wrote_past_its_c
 def test_a_parked_run_comes_back_byte_for_byte_and_parks_again_without_rewriting(tmp_path):
     """park compresses the newest restart file, the dumps and the deck copy into parked/*.xz and
     leaves the committed records alone; with the originals gone (a fresh checkout) unpark
-    restores them byte for byte, and parking again rewrites nothing until a sitting changes a
-    file; once a final restart file supersedes the chunk, the parked chunk is dropped."""
+    restores them byte for byte (an analysis's unpark not the restart file), and parking again
+    rewrites nothing until a sitting changes a file. Parking in a checkout that lacks the
+    originals keeps the parked restart file; a parked file newer than the original (another
+    checkout's sitting) replaces it; once the run is finished its parked restart is dropped."""
     import os
 
     from icedem.ridge import runs
@@ -246,19 +252,31 @@ def test_a_parked_run_comes_back_byte_for_byte_and_parks_again_without_rewriting
              "ridge_geo.0.lammpstrj": b"ITEM: TIMESTEP\n0\n", "in.ridge_3d": b"units si\n"}
     for name, data in files.items():
         (d / name).write_bytes(data)
-    (d / "ridge_force.txt").write_text("# step\n")
+    (d / "run.json").write_text(json.dumps({"variables": {"delta": 60.0}}))
+    write_run(tmp_path, "records", np.array([0.0, 1.0]), np.zeros(2), np.zeros(2), np.zeros(2))
+    (d / "ridge_force.txt").write_bytes((tmp_path / "records" / "ridge_force.txt").read_bytes())
     written = runs.park(d)
     assert sorted(p.name for p in written) == sorted(f"{name}.xz" for name in files)
     assert (d / "parked" / "ridge.restart.chunk.xz").stat().st_size < 20_000      # zeros compress
     for name in files:
         (d / name).unlink()
+    assert sorted(p.name for p in runs.unpark(d, restart=False)) == sorted(set(files) - {"ridge.restart.chunk"})
+    assert runs.park(d) == [] and (d / "ridge.restart.chunk").read_bytes() == files["ridge.restart.chunk"]
+    for name in files:
+        (d / name).unlink()
     assert sorted(p.name for p in runs.unpark(d)) == sorted(files)
     assert all((d / name).read_bytes() == data for name, data in files.items())
     assert runs.unpark(d) == [] and runs.park(d) == []
+    later = d / "parked" / "ridge.restart.chunk.xz"
+    (d / "ridge.restart.chunk").write_bytes(b"an older checkpoint")
+    os.utime(d / "ridge.restart.chunk", ns=(0, later.stat().st_mtime_ns - 10**9))
+    assert [p.name for p in runs.unpark(d)] == ["ridge.restart.chunk"]
+    assert (d / "ridge.restart.chunk").read_bytes() == files["ridge.restart.chunk"]
     (d / "ridge.restart.final").write_bytes(b"final")
     os.utime(d / "ridge.restart.final", (2e9, 2e9))
-    assert [p.name for p in runs.park(d)] == ["ridge.restart.final.xz"]
-    assert not (d / "parked" / "ridge.restart.chunk.xz").exists()
+    write_run(tmp_path, "done", np.array([0.0, 60.0]), np.zeros(2), np.zeros(2), np.zeros(2))
+    (d / "ridge_force.txt").write_bytes((tmp_path / "done" / "ridge_force.txt").read_bytes())
+    assert runs.park(d) == [] and not list((d / "parked").glob("ridge.restart.*"))
 
 
 def write_dump(path, frames, box_y=5.0):

@@ -145,27 +145,37 @@ def ridge_timestep_lines(path: Path = RIDGE_TIMESTEP) -> list:
                      f"{row['relative_change']:+.1%} | {'–' if ratio is None else f'{ratio:+.2f}'} |")
     if "quarter_runs" not in table:
         return lines
-    cost = table["cpu_s_per_realisation"]
     runs = ", ".join(table["quarter_runs"])
-    lines += ["", f"Against dt/4, the reference step, on the realisations run at it ({runs}); CPU "
-              f"seconds per realisation to δ = {hi:g} m: dt {cost['dt']:.0f}, dt/2 {cost['dt/2']:.0f}, "
-              f"dt/4 {cost['dt/4']:.0f} (loop time x CPU use from the logs; one core each). A change "
-              "below one spread between realisations is not resolved by these runs:", "",
-              "| statistic | dt/4 | dt | dt/2 | dt against dt/4 | dt/2 against dt/4 |",
-              "|---|---|---|---|---|---|"]
+
+    def cost(label):
+        timed = table["cpu_s"][label]
+        return (f"{label} " + ", ".join(f"{t:.0f}" for t in timed.values()) + f" ({', '.join(timed)})"
+                if timed else f"{label} not timed")
+    lines += ["", f"Against dt/4, the reference step, on the realisations run at it ({runs}). CPU "
+              f"seconds of each run timed to δ = {hi:g} m: {'; '.join(cost(k) for k in ('dt', 'dt/2', 'dt/4'))} "
+              "(loop time x CPU use x ranks, from the logs; they vary by tens of per cent with what "
+              "else shares the machine's two cores). The runs differ step by step once ice breaks, "
+              "so a change is known only to about the spread between realisations, and no "
+              "convergence order can be fitted to it (velocity Verlet's is 2 for a trajectory, "
+              "which these statistics are not):", "",
+              "| statistic | dt/4 | dt | dt/2 | dt against dt/4 | dt/2 against dt/4 | known to |",
+              "|---|---|---|---|---|---|---|"]
     for key, row in table["statistics"].items():
         against = row["dt/4"]["against"]
 
         def cell(label):
-            ratio = against[label]["change_from_dt/4_over_spread"]
-            return (f"{against[label]['relative_change_from_dt/4']:+.1%}"
+            ratio, relative = against[label]["change_from_dt/4_over_spread"], against[label]["relative_change_from_dt/4"]
+            return (f"{'–' if relative is None else f'{relative:+.1%}'}"
                     f" ({'–' if ratio is None else f'{ratio:+.2f}'} spreads)")
+        known = row["dt/4"]["relative_uncertainty"]
         lines.append(f"| {key} | {row['dt/4']['mean']:.4g} | {against['dt']['mean_same_runs']:.4g} | "
-                     f"{against['dt/2']['mean_same_runs']:.4g} | {cell('dt')} | {cell('dt/2')} |")
+                     f"{against['dt/2']['mean_same_runs']:.4g} | {cell('dt')} | {cell('dt/2')} | "
+                     f"{'–' if known is None else f'{known:.1%}'} |")
     cheapest = table["cheapest_step_per_target"]
     lines += ["", "The cheapest step whose mean and std of F/L, broken bonds and deepest ice all "
-              "lie within the target of dt/4's: " + "; ".join(
-                  f"{float(t):.0%}: {step or 'neither dt nor dt/2'}" for t, step in cheapest.items()) + ".",
+              "lie within the target of dt/4's (unresolved: a target finer than one of these "
+              "changes is known): " + "; ".join(
+                  f"{float(t) * 100:g} %: {step or 'neither dt nor dt/2'}" for t, step in cheapest.items()) + ".",
               "", "![ridge time step](../input_decks/ridge_3d/results/timestep_check.png)"]
     return lines
 

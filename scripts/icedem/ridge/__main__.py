@@ -220,9 +220,9 @@ def main(argv=None) -> int:
             line = (f"{key}: dt {row['dt']['mean']:.4g}, dt/2 {row['dt/2']['mean']:.4g} "
                     f"(change {row['change']:+.3g}, {row['change_over_spread'] or float('nan'):+.2f} spreads)")
             if "dt/4" in row:
-                against = row["dt/4"]["against"]
-                line += (f"; dt/4 {row['dt/4']['mean']:.4g} on {', '.join(table['quarter_runs'])}, where dt "
-                         f"{against['dt']['relative_change_from_dt/4']:+.1%}, dt/2 {against['dt/2']['relative_change_from_dt/4']:+.1%}")
+                against = {k: v["relative_change_from_dt/4"] for k, v in row["dt/4"]["against"].items()}
+                line += (f"; dt/4 {row['dt/4']['mean']:.4g} on {', '.join(table['quarter_runs'])}, where "
+                         + ", ".join(f"{k} {'–' if v is None else f'{v:+.1%}'}" for k, v in against.items()))
             print(line)
         print(f"wrote {args.out}")
         if "quarter_runs" in table:

@@ -9,11 +9,11 @@ later sitting runs) and ``run.json`` (the variables, and the wall time of every 
 Calling :func:`run_one` again on that directory continues the run from its newest restart file.
 
 The restart files, dumps and deck copy are not committed (a restart file is tens of MB, mostly
-unused bond slots). A run that must go on in another checkout is parked (:func:`park`): they
-are compressed into ``parked/<name>.xz`` (about 1/150 of the restart file), which is
-committed, and :func:`run_one` and the analysis unpark them (:func:`unpark`) where the
-originals are missing. A dump of a finished sitting is never rewritten, so parking it again
-gives the same bytes.
+unused bond slots). A run that must go on, or be analysed, in another checkout is parked
+(:func:`park`): they are compressed into ``parked/<name>.xz`` (about 1/150 of the restart
+file), which is committed, and :func:`run_one` and the analysis unpark them (:func:`unpark`)
+where the originals are missing or older. A file no sitting has changed since it was parked
+is not compressed again, so parking again leaves git nothing new to store.
 """
 
 from __future__ import annotations
@@ -96,48 +96,69 @@ def checkpoint(rundir: Path) -> Path | None:
     return max(found, key=lambda p: p.stat().st_mtime) if found else None
 
 
+def _finished(rundir: Path) -> bool:
+    meta_file = rundir / "run.json"
+    if not meta_file.exists():
+        return False
+    target = json.loads(meta_file.read_text()).get("variables", {}).get("delta")
+    return target is not None and delta_reached(rundir) >= float(target) - 1e-9
+
+
 def park(rundir: Path) -> list:
-    """Compress a run's newest restart file, its dumps and its deck copy into
-    ``rundir/parked/<name>.xz`` (skipping those already parked since they last changed), and
-    drop parked restart files it no longer resumes from; returns the files written."""
+    """Compress a run's dumps and deck copy, and an unfinished run's newest restart file, into
+    ``rundir/parked/<name>.xz``, each stamped with its original's modification time, so that
+    one parked since it last changed is skipped; drop parked restart files it no longer
+    resumes from. Parked files newer than the originals (another checkout's) are unparked
+    first. Returns the files written. Park a run only while none of its sittings runs: a file
+    that changes while it is compressed is an error."""
     rundir = Path(rundir)
+    unpark(rundir)
     newest = checkpoint(rundir)
+    finished = _finished(rundir)
     sources = sorted({p for pattern in PARKED_PATTERNS for p in rundir.glob(pattern)})
-    sources += [newest] if newest else []
+    sources += [newest] if newest and not finished else []
     target = rundir / PARKED
     target.mkdir(exist_ok=True)
     written = []
     for src in sources:
         dest = target / f"{src.name}.xz"
-        if dest.exists() and dest.stat().st_mtime >= src.stat().st_mtime:
+        before = src.stat()
+        if dest.exists() and dest.stat().st_mtime_ns == before.st_mtime_ns:
             continue
-        partial = dest.with_suffix(".xz.partial")
+        partial = dest.with_name(dest.name + ".partial")
         with open(src, "rb") as fin, lzma.open(partial, "wb", preset=6) as fout:
             shutil.copyfileobj(fin, fout, 1 << 20)
+        after = src.stat()
+        if (after.st_mtime_ns, after.st_size) != (before.st_mtime_ns, before.st_size):
+            partial.unlink()
+            raise RuntimeError(f"{src} changed while it was parked: park a run only while none of its sittings runs")
+        os.utime(partial, ns=(before.st_atime_ns, before.st_mtime_ns))
         partial.replace(dest)
         written.append(dest)
     for name in CHECKPOINTS:
         stale = target / f"{name}.xz"
-        if stale.exists() and (newest is None or name != newest.name):
+        if stale.exists() and newest is not None and (finished or name != newest.name):
             stale.unlink()
     return written
 
 
-def unpark(rundir: Path) -> list:
-    """Decompress each of a run's parked files (``parked/<name>.xz``) whose original is
-    missing (a fresh checkout); returns the files restored."""
+def unpark(rundir: Path, restart: bool = True) -> list:
+    """Decompress each of a run's parked files (``parked/<name>.xz``) whose original is missing
+    (a fresh checkout) or older (another checkout went on with the run), with the parked
+    file's modification time; without ``restart``, not the restart files (an analysis needs
+    only the dumps). Returns the files restored."""
     rundir = Path(rundir)
     restored = []
     for src in sorted((rundir / PARKED).glob("*.xz")):
         dest = rundir / src.name[:-len(".xz")]
-        if dest.exists():
+        stamp = src.stat()
+        if (not restart and dest.name in CHECKPOINTS) or (dest.exists() and dest.stat().st_mtime_ns >= stamp.st_mtime_ns):
             continue
         partial = dest.with_name(dest.name + ".partial")
         with lzma.open(src, "rb") as fin, open(partial, "wb") as fout:
             shutil.copyfileobj(fin, fout, 1 << 20)
+        os.utime(partial, ns=(stamp.st_atime_ns, stamp.st_mtime_ns))
         partial.replace(dest)
-        # as old as its parked copy, so that parking again skips it until a sitting changes it
-        os.utime(dest, (src.stat().st_atime, src.stat().st_mtime))
         restored.append(dest)
     return restored
 
@@ -219,9 +240,10 @@ def wall_time(meta: dict) -> float:
 
 
 def cpu_time(rundir: Path) -> float:
-    """CPU seconds of a run's sittings, summed from its logs: each run's loop time times its
-    CPU use (LAMMPS's "Loop time of T" and "P% CPU use" lines). Unlike the wall time it does not
-    grow when other work shares the machine's cores."""
+    """CPU seconds of a run's sittings over all its ranks, summed from its logs: each run's loop
+    time times its CPU use (the ranks' mean) times its MPI tasks (LAMMPS's "Loop time of T" and
+    "P% CPU use with N MPI tasks" lines). Unlike the wall time it does not grow when other work
+    shares the machine's cores."""
     total = 0.0
     for log in sorted(rundir.glob("log.*.lammps")):
         loop = None
@@ -229,7 +251,8 @@ def cpu_time(rundir: Path) -> float:
             if line.startswith("Loop time of "):
                 loop = float(line.split()[3])
             elif "% CPU use with" in line and loop is not None:
-                total += loop * float(line.split("%")[0]) / 100.0
+                words = line.split()
+                total += loop * float(words[0].rstrip("%")) / 100.0 * int(words[words.index("MPI") - 1])
                 loop = None
     return total
 

@@ -176,7 +176,7 @@ def analyse(root: Path, window=(30.0, 60.0), figures: Path | None = None) -> dic
         raise FileNotFoundError(f"no ridge_3d runs (run.json and ridge_force.txt) under {root}")
     entries = []
     for rundir in rundirs:
-        runs.unpark(rundir)     # the dumps of a run parked in another checkout
+        runs.unpark(rundir, restart=False)     # the dumps of a run parked in another checkout
         entry = run_summary(rundir, window)
         rest = rest_summary(rundir, figures / f"rest_{rundir.name}.txt")
         if rest is not None:
@@ -339,8 +339,9 @@ def timestep_check(coarse_root: Path, fine_root: Path, window, extra=(), quarter
     ``quarter``: directories of some of these realisations at dt/4; each statistic then also gets
     their values, and the means at dt and dt/2 of the same realisations, each step's change
     from dt/4 (the finest step, taken as the reference) and that change over the larger spread
-    between realisations, and per error target the cheapest step (:func:`cheapest_steps`). Each step's cost per realisation is the mean CPU time of its runs
-    pushed to the window's end (:func:`cpu_seconds_to`)."""
+    between realisations, and per error target the cheapest step (:func:`cheapest_steps`).
+    Each step's cost: the CPU time of each of its runs pushed to the window's end
+    (:func:`cpu_seconds_to`), and their mean per realisation."""
     out = {"window": list(window), "statistics": {}}
     pairs = [(Path(coarse_root), Path(fine_root))] + [(Path(c), Path(f)) for c, f in extra]
     paired = [(coarse / p.parent.name, fine / p.parent.name)
@@ -349,6 +350,8 @@ def timestep_check(coarse_root: Path, fine_root: Path, window, extra=(), quarter
     if len(set(names)) != len(names):
         raise ValueError(f"a realisation appears twice among the runs: {sorted(names)}")
     finest = [p.parent for q in quarter for p in sorted(Path(q).glob("*/run.json"))]
+    if quarter and not finest:
+        raise ValueError(f"no runs (*/run.json) under the dt/4 directories {[str(q) for q in quarter]}")
     finest_names = [d.name for d in finest]
     if len(set(finest_names)) != len(finest_names) or not set(finest_names) <= set(names):
         raise ValueError(f"the dt/4 runs {finest_names} must be distinct realisations among {names}")
@@ -363,9 +366,10 @@ def timestep_check(coarse_root: Path, fine_root: Path, window, extra=(), quarter
         levels["dt/4"] = finest
         out["quarter"] = [_relative_to_results(Path(q), coarse_root) for q in quarter]
         out["quarter_runs"] = finest_names
-    timed = {label: [t for t in (cpu_seconds_to(d, window[1]) for d in dirs) if t is not None]
-             for label, dirs in levels.items()}
-    out["cpu_s_per_realisation"] = {label: float(np.mean(t)) if t else None for label, t in timed.items()}
+    out["cpu_s"] = {label: {d.name: t for d in dirs if (t := cpu_seconds_to(d, window[1])) is not None}
+                    for label, dirs in levels.items()}
+    out["cpu_s_per_realisation"] = {label: float(np.mean(list(t.values()))) if t else None
+                                    for label, t in out["cpu_s"].items()}
     for key in per["dt"][0]:
         row = {}
         for label, stats in per.items():
@@ -381,6 +385,9 @@ def timestep_check(coarse_root: Path, fine_root: Path, window, extra=(), quarter
         if finest:
             same = [names.index(n) for n in finest_names]
             reference = row["dt/4"]["mean"]
+            # a difference of two means over n chaotic realisations each is known to spread * sqrt(2/n)
+            row["dt/4"]["relative_uncertainty"] = (max(spreads) * np.sqrt(2.0 / len(same)) / abs(reference)
+                                                   if spreads and reference else None)
             row["dt/4"]["against"] = {}
             for label in ("dt", "dt/2"):
                 mean_same = float(np.mean([row[label]["values"][k] for k in same]))
@@ -401,39 +408,49 @@ TIMESTEP_HEADLINES = ("mean_F_per_L", "std_F_per_L", "broken_bonds", "deepest_ic
 
 def cheapest_steps(table, targets=(0.10, 0.05, 0.01)) -> dict:
     """Per error target, the coarsest step of the time-step check whose every headline statistic
-    lies within the target of dt/4's on the same realisations (None where dt/2 does not)."""
+    lies within the target of dt/4's on the same realisations; None where dt/2 does not, and
+    "unresolved" where the target is finer than some headline's change is known
+    (relative_uncertainty: the spread between realisations)."""
     out = {}
+    rows = [table["statistics"][key]["dt/4"] for key in TIMESTEP_HEADLINES]
     for target in targets:
+        if any(row["relative_uncertainty"] is None or row["relative_uncertainty"] > target for row in rows):
+            out[f"{target:g}"] = "unresolved"
+            continue
         meets = [label for label in ("dt", "dt/2") if all(
-            abs(table["statistics"][key]["dt/4"]["against"][label]["relative_change_from_dt/4"]) <= target
-            for key in TIMESTEP_HEADLINES)]
+            row["against"][label]["relative_change_from_dt/4"] is not None
+            and abs(row["against"][label]["relative_change_from_dt/4"]) <= target for row in rows)]
         out[f"{target:g}"] = meets[0] if meets else None
     return out
 
 
 def plot_timestep_check(table, path: Path) -> Path:
     """Each headline statistic's relative change from dt/4 against the CPU time per realisation,
-    log-log, each point labelled with its step; dotted, the statistic's spread between
-    realisations over its mean, below which two realisations per step cannot resolve a change."""
+    log-log, each point labelled with its step (a step without a timed run, or a change of
+    exactly 0, is left out); dotted, how well the change is known (relative_uncertainty)."""
     plt = pyplot()
     fig, ax = plt.subplots(figsize=(6.4, 4.4))
     cost = table["cpu_s_per_realisation"]
     for key, colour in zip(TIMESTEP_HEADLINES, ("C0", "C1", "C2", "C3")):
         row = table["statistics"][key]
-        errors = [abs(row["dt/4"]["against"][label]["relative_change_from_dt/4"]) for label in ("dt", "dt/2")]
-        ax.loglog([cost["dt"], cost["dt/2"]], errors, "o-", color=colour, label=key)
-        for label, err in zip(("dt", "dt/2"), errors):
-            ax.annotate(label, (cost[label], err), textcoords="offset points", xytext=(4, 4), fontsize=8)
-        spread = max(row[k]["spread"] for k in ("dt", "dt/2")) / abs(row["dt/4"]["mean"])
-        ax.axhline(spread, color=colour, ls=":", lw=1)
-    ax.axvline(cost["dt/4"], color="0.5", lw=1)
-    ax.annotate("dt/4 (reference)", (cost["dt/4"], ax.get_ylim()[0]), textcoords="offset points",
-                xytext=(-4, 6), fontsize=8, rotation=90, ha="right", va="bottom")
+        points = [(cost[label], abs(row["dt/4"]["against"][label]["relative_change_from_dt/4"]), label)
+                  for label in ("dt", "dt/2") if cost[label]
+                  and row["dt/4"]["against"][label]["relative_change_from_dt/4"]]
+        if points:
+            ax.loglog([p[0] for p in points], [p[1] for p in points], "o-", color=colour, label=key)
+        for x, err, label in points:
+            ax.annotate(label, (x, err), textcoords="offset points", xytext=(4, 4), fontsize=8)
+        if row["dt/4"]["relative_uncertainty"]:
+            ax.axhline(row["dt/4"]["relative_uncertainty"], color=colour, ls=":", lw=1)
+    if cost["dt/4"]:
+        ax.axvline(cost["dt/4"], color="0.5", lw=1)
+        ax.annotate("dt/4 (reference)", (cost["dt/4"], ax.get_ylim()[0]), textcoords="offset points",
+                    xytext=(-4, 6), fontsize=8, rotation=90, ha="right", va="bottom")
     lo, hi = table["window"]
     ax.set_xlabel(f"CPU time per realisation to δ = {hi:g} m (s)")
     ax.set_ylabel("relative change from dt/4")
     ax.set_title(f"ridge_3d, L = 10 m, δ = {lo:g}–{hi:g} m, realisations {', '.join(table['quarter_runs'])}\n"
-                 "dotted: spread between realisations over the mean", fontsize=9)
+                 "dotted: how well each change is known (the spread between realisations)", fontsize=9)
     ax.legend(fontsize=7, loc="lower left")
     ax.grid(alpha=0.3, which="both")
     return save_figure(fig, path, dpi=110)
