@@ -42,12 +42,10 @@ def _study(args) -> int:
         for r in ([args.only] if args.only else range(1, count + 1)):
             rundir = runs.run_dir(args.out, length, r)
             target = float(dict(args.set).get("delta", runs.SIZES[args.size]["delta"]))
-            if runs.delta_reached(rundir) >= target - 1e-9:
+            if runs.pushed_to(rundir, target):
                 print(f"ridge_3d: {rundir.name} already at delta = {target:g} m", flush=True)
                 continue
-            if (rundir / "run.json").exists():
-                runs.unpark(rundir)
-            cp = runs.checkpoint(rundir) if (rundir / "run.json").exists() else None
+            cp = runs.resume_point(rundir)
             print(f"ridge_3d: {rundir.name}: L = {length:g} m, realisation {r} (seed {runs.seed_of(r)}), "
                   f"size {args.size}, {'resuming from ' + cp.name if cp else 'fresh'}; progress: "
                   f"tail -f {rundir}/log.*.lammps", flush=True)

@@ -96,12 +96,25 @@ def checkpoint(rundir: Path) -> Path | None:
     return max(found, key=lambda p: p.stat().st_mtime) if found else None
 
 
+def pushed_to(rundir: Path, target: float) -> bool:
+    """Whether a run's force record has reached ``target`` of ice pushed (m)."""
+    return delta_reached(rundir) >= float(target) - 1e-9
+
+
 def _finished(rundir: Path) -> bool:
     meta_file = rundir / "run.json"
     if not meta_file.exists():
         return False
     target = json.loads(meta_file.read_text()).get("variables", {}).get("delta")
-    return target is not None and delta_reached(rundir) >= float(target) - 1e-9
+    return target is not None and pushed_to(rundir, target)
+
+
+def resume_point(rundir: Path) -> Path | None:
+    """The restart file a run goes on from (unparked first), or None for a fresh run."""
+    if not (Path(rundir) / "run.json").exists():
+        return None
+    unpark(rundir)
+    return checkpoint(rundir)
 
 
 def park(rundir: Path) -> list:
@@ -186,9 +199,7 @@ def run_one(rundir: Path, length: float, size: str, realisation: int = 1, nprocs
     variables = variables_for(length, size, realisation, params, extra)
     meta_file = rundir / "run.json"
     meta = json.loads(meta_file.read_text()) if meta_file.exists() and not fresh else None
-    if meta:
-        unpark(rundir)
-    start = checkpoint(rundir) if meta else None
+    start = resume_point(rundir) if meta else None
     if meta and start is not None:
         changed = {k: (meta["variables"].get(k), v) for k, v in variables.items()
                    if k not in ("delta", "delta_stop") and str(meta["variables"].get(k)) != str(v)}
