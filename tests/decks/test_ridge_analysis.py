@@ -470,6 +470,41 @@ def test_committed_statistics_are_those_of_the_committed_records():
                 assert entry["spread_of_means"] == pytest.approx(np.std(means, ddof=1), rel=1e-9)
 
 
+def test_analysis_without_dumps_keeps_what_the_committed_dumps_gave(tmp_path):
+    """The committed runs carry no dumps (a run finished before runs were parked left none):
+    analysing them again beside the committed summary and rest tables gives the committed
+    summary (rest, geometry and penetration from it, the rest from the records) and redraws the
+    displacement histograms from the rest tables; a run whose record changed keeps nothing."""
+    import shutil
+
+    from icedem.ridge import study
+
+    committed = json.loads((RESULTS / "summary.json").read_text())
+    names = [run["run"] for run in committed["runs"]]
+    figures = tmp_path / "figures"
+    figures.mkdir()
+    shutil.copy(RESULTS / "summary.json", figures)
+    for name in names:
+        shutil.copytree(RESULTS / "runs" / name, tmp_path / "runs" / name,
+                        ignore=shutil.ignore_patterns("*.lammpstrj", "ridge.restart.*", "parked"))
+        if (RESULTS / f"rest_{name}.txt").exists():
+            shutil.copy(RESULTS / f"rest_{name}.txt", figures)
+    again = json.loads(json.dumps(study.analyse(tmp_path / "runs", tuple(committed["window"]), figures)))
+    for old, new in zip(committed["runs"], again["runs"]):
+        carried = new.pop("from_previous_summary", [])
+        assert set(carried) <= set(study.DUMP_RESULTS)
+        assert new == old
+    assert again["per_L"] == committed["per_L"]
+    if any("rest" in run for run in committed["runs"]):
+        assert (figures / "ridge_rest_displacement.png").stat().st_size > 0
+    # one record cut short: its entry is of another record, so nothing is carried over
+    force = tmp_path / "runs" / names[0] / "ridge_force.txt"
+    lines = force.read_text().splitlines()
+    force.write_text("\n".join(lines[: len(lines) // 2]) + "\n")
+    cut = study.analyse(tmp_path / "runs", tuple(committed["window"]), figures)["runs"][0]
+    assert "from_previous_summary" not in cut and "rest" not in cut and cut["geometry"] == []
+
+
 def test_thickness_series_fits_the_power_law_of_known_means(tmp_path):
     """Runs at three thicknesses whose F/L over the window is 2 kN/m (h/1 m)^1.5 (one run at two
     of them, two runs about that mean at the third): the per-h means and the fitted exponent and

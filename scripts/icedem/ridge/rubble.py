@@ -137,11 +137,6 @@ def rest_and_reactivation(delta, positions, speeds, track_length=TRACK_LENGTH,
     long_enough = rested & (table[:, 2] >= min_trajectory)
     reactivated = long_enough & (table[:, 3] > 0)
     counted = table[long_enough]
-    hist = {}
-    for key, k in (("W", 4), ("D", 5), ("L", 6)):
-        values = counted[:, k]
-        edges = np.arange(0.0, max(bin_width, values.max() if len(values) else 0.0) + 2 * bin_width, bin_width)
-        hist[key] = (np.histogram(values, bins=edges)[0].tolist(), edges.tolist())
     return {
         "tracked": int(len(tracked)),
         "came_to_rest": int(rested.sum()),
@@ -150,10 +145,24 @@ def rest_and_reactivation(delta, positions, speeds, track_length=TRACK_LENGTH,
         "reactivated_fraction": float(reactivated.sum() / long_enough.sum()) if long_enough.any() else float("nan"),
         "cycles_mean": float(counted[:, 3].mean()) if len(counted) else float("nan"),
         "persist": int(persist),
-        "histograms": hist,
+        "histograms": displacement_histograms(table, min_trajectory, bin_width),
         "table_columns": ["index", "delta_rest", "pushed_after_rest", "cycles", "dW", "dD", "dL"],
         "table": table,
     }
+
+
+def displacement_histograms(table, min_trajectory=MIN_TRAJECTORY, bin_width=0.01) -> dict:
+    """Histograms (bin ``bin_width``) of d/δ_max in W, D and L over the particles of a rest
+    table (the columns of :func:`rest_and_reactivation`'s) that came to rest with a trajectory
+    of at least ``min_trajectory`` (m) after it: {direction: (counts, bin edges)}."""
+    table = np.asarray(table, dtype=float).reshape(-1, 7)
+    counted = table[np.isfinite(table[:, 1]) & (table[:, 2] >= min_trajectory)]
+    hist = {}
+    for key, k in (("W", 4), ("D", 5), ("L", 6)):
+        values = counted[:, k]
+        edges = np.arange(0.0, max(bin_width, values.max() if len(values) else 0.0) + 2 * bin_width, bin_width)
+        hist[key] = (np.histogram(values, bins=edges)[0].tolist(), edges.tolist())
+    return hist
 
 
 def column_potential(z, mass, h, rho_i, rho_w, g=9.81):

@@ -174,6 +174,8 @@ def analyse(root: Path, window=(30.0, 60.0), figures: Path | None = None) -> dic
     rundirs = sorted(p.parent for p in root.glob("*/run.json") if (p.parent / "ridge_force.txt").exists())
     if not rundirs:
         raise FileNotFoundError(f"no ridge_3d runs (run.json and ridge_force.txt) under {root}")
+    summary_file = figures / "summary.json"
+    previous = {e["run"]: e for e in json.loads(summary_file.read_text())["runs"]} if summary_file.exists() else {}
     entries = []
     for rundir in rundirs:
         runs.unpark(rundir, restart=False)     # the dumps of a run parked in another checkout
@@ -183,6 +185,7 @@ def analyse(root: Path, window=(30.0, 60.0), figures: Path | None = None) -> dic
             entry["rest"] = {k: v for k, v in rest.items() if k != "histograms"}
             entry["_hist"] = rest["histograms"]
         entry["geometry"] = geometry_series(rundir)
+        _carry_over_dump_results(entry, previous.get(rundir.name), figures / f"rest_{rundir.name}.txt")
         entries.append(entry)
     summary = {"window": list(window), "runs": entries, "per_L": per_length(entries)}
     by_l = {row["L"]: row for row in summary["per_L"] if "std_F_per_L" in row}
@@ -197,8 +200,26 @@ def analyse(root: Path, window=(30.0, 60.0), figures: Path | None = None) -> dic
         plot_rest_persistence(with_rest, figures / "ridge_rest_persistence.png")
     for e in entries:
         e.pop("_hist", None)
-    (figures / "summary.json").write_text(json.dumps(summary, indent=1))
+    summary_file.write_text(json.dumps(summary, indent=1))
     return summary
+
+
+DUMP_RESULTS = ("rest", "geometry", "max_floe_penetration_a", "max_floe_penetration_beyond_lip_a")
+
+
+def _carry_over_dump_results(entry: dict, previous: dict | None, rest_table: Path) -> None:
+    """A run whose dumps this checkout lacks (dumps are not committed; a run finished before
+    runs were parked left none) keeps what its dumps gave in the previous summary, when that
+    summary is of the same force record; its displacement histograms come from its committed
+    rest table. Without either, the entry has no rest, geometry or penetration results."""
+    missing = [k for k in DUMP_RESULTS if entry.get(k, []) == [] and previous and previous.get(k) not in (None, [])]
+    same = previous is not None and all(previous.get(k) == entry[k] for k in ("delta_reached", "broken_bonds", "deepest_ice_m"))
+    if not missing or not same:
+        return
+    entry.update({k: previous[k] for k in missing})
+    entry["from_previous_summary"] = missing
+    if "rest" in missing and rest_table.exists():
+        entry["_hist"] = rubble.displacement_histograms(np.loadtxt(rest_table, ndmin=2))
 
 
 def plot_force_records(rundirs, entries, path: Path) -> None:
