@@ -290,6 +290,21 @@ def write_dump(path, frames, box_y=5.0):
     path.write_text("\n".join(lines) + "\n")
 
 
+def test_wall_time_of_a_killed_sitting_is_that_of_its_last_progress_line(tmp_path):
+    """A run of two sittings: the first killed (no timed wall) after progress lines at 3.5 and
+    7.25 min, the second timed at 100 s; a third still running with no progress line yet."""
+    from icedem.ridge import runs
+
+    echo = '  print "ridge_3d: progress: step $(step) of ${nsteps}; $((v_wall-v_wall0)/60:%.1f) min so far"'
+    lines = [echo, "ridge_3d: progress: step 10 of 40, delta = 1.0 of 4 m; 3.5 min so far, ETA 10.5 min",
+             "ridge_3d: progress: step 20 of 40, delta = 2.0 of 4 m; 7.25 min so far, ETA 7.3 min"]
+    (tmp_path / "log.1.lammps").write_text("\n".join(lines) + "\n")
+    (tmp_path / "log.3.lammps").write_text(echo + "\n")
+    meta = {"sittings": [{"log": "log.1.lammps", "wall_s": None}, {"log": "log.2.lammps", "wall_s": 100.0},
+                         {"log": "log.3.lammps", "wall_s": None}]}
+    assert runs.wall_time(tmp_path, meta) == pytest.approx(7.25 * 60 + 100.0, rel=1e-12)
+
+
 def test_rest_and_reactivation_counted_exactly(tmp_path):
     """Four particles at the front, a 1 s frame at v = 0.16 m/s push (δ = 0.16 m a frame), 120
     frames (δ_max up to 19 m). Known histories:

@@ -21,6 +21,7 @@ from __future__ import annotations
 import json
 import lzma
 import os
+import re
 import shutil
 import time
 from dataclasses import dataclass
@@ -245,9 +246,21 @@ def delta_reached(rundir: Path) -> float:
         return 0.0
 
 
-def wall_time(meta: dict) -> float:
-    """Wall seconds of a run's finished sittings (a killed sitting's time is not known)."""
-    return sum(s["wall_s"] for s in meta["sittings"] if s["wall_s"] is not None)
+PROGRESS_TIME = re.compile(r"^ridge_3d: progress: .*; ([0-9.]+) min so far", re.M)
+
+
+def wall_time(rundir: Path, meta: dict) -> float:
+    """Wall seconds of a run's sittings: as timed, or for a sitting that was killed or still
+    runs the time of its log's last progress line (its work up to its last chunk), 0 before one."""
+    total = 0.0
+    for sitting in meta["sittings"]:
+        if sitting["wall_s"] is not None:
+            total += sitting["wall_s"]
+            continue
+        log = Path(rundir) / sitting["log"]
+        found = PROGRESS_TIME.findall(log.read_text(errors="replace")) if log.exists() else []
+        total += 60.0 * float(found[-1]) if found else 0.0
+    return total
 
 
 def cpu_time(rundir: Path) -> float:
@@ -275,7 +288,7 @@ def status(root: Path) -> list:
         meta = json.loads(meta_file.read_text())
         rundir = meta_file.parent
         reached = delta_reached(rundir)
-        wall = wall_time(meta)
+        wall = wall_time(rundir, meta)
         target = float(meta["variables"]["delta"])
         cp = checkpoint(rundir)
         parked = [p.name for p in (rundir / PARKED).glob("ridge.restart.*.xz")]

@@ -51,7 +51,7 @@ def run_summary(rundir: Path, window) -> dict:
     entry = {"run": rundir.name, "L": meta["L"], "realisation": meta["realisation"],
              "seed": int(var["seed"]), "delta": float(var["delta"]),
              "delta_reached": float(rec["delta"][-1]), "window": list(window),
-             "wall_s": runs.wall_time(meta),
+             "wall_s": runs.wall_time(rundir, meta),
              "broken_bonds": int(rec["broken"][-1]),
              "max_overlap_ice_a": float(rec["overlap_ice"].max()),
              "max_overlap_floe_a": float(rec["overlap_floe"].max()),
