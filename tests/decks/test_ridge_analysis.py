@@ -508,7 +508,7 @@ def test_analysis_without_dumps_keeps_what_the_committed_dumps_gave(tmp_path):
     for old, new in zip(committed["runs"], again["runs"]):
         carried = new.pop("from_previous_summary", [])
         assert set(carried) <= set(study.DUMP_RESULTS)
-        assert new == old
+        assert new == {k: v for k, v in old.items() if k != "from_previous_summary"}
     assert again["per_L"] == committed["per_L"]
     if any("rest" in run for run in committed["runs"]):
         assert (figures / "ridge_rest_displacement.png").stat().st_size > 0
