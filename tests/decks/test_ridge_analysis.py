@@ -337,7 +337,7 @@ def test_rest_and_reactivation_counted_exactly(tmp_path):
     assert rest["came_to_rest"] == 3
     assert rest["long_trajectories"] == 2
     assert rest["reactivated"] == 1
-    assert rest["reactivated_fraction"] == pytest.approx(0.5)
+    assert rest["reactivated_fraction"] == pytest.approx(0.25)     # of the tracked, as the study's 642 of 1200
     table = {int(row[0]): row for row in rest["table"]}
     assert table[0][3] == 2 and table[1][3] == 0
     pushed = v * (120 - 10)
@@ -472,7 +472,7 @@ def test_committed_statistics_are_those_of_the_committed_records():
             rest = run["rest"]
             assert (rest["tracked"], rest["came_to_rest"], rest["long_trajectories"], rest["reactivated"]) == (
                 len(table), rested.sum(), long_enough.sum(), reactivated.sum())
-            assert rest["reactivated_fraction"] == pytest.approx(reactivated.sum() / long_enough.sum(), rel=1e-12)
+            assert rest["reactivated_fraction"] == pytest.approx(reactivated.sum() / len(table), rel=1e-12)
             assert rest["cycles_mean"] == pytest.approx(table[long_enough, 3].mean(), rel=1e-12)
     for entry in summary["per_L"]:
         done = [r for r in summary["runs"] if r["L"] == entry["L"] and r.get("mean_F_per_L") is not None]

@@ -61,12 +61,14 @@ DECKS = {
         "(its Table 1; the plate's D matched by the beam width, input_decks/ridge_3d/README.md): "
         "the spacing sets the size of the rubble's blocks, so it is part of the study's model, "
         "not a refinement of it, and is not varied (a finer sheet would also need a layered "
-        "lattice the deck does not build); the rigid face's particles 0.25 a: at 0.125 a the force "
-        "statistics and the first loading stay within the realisations' spread (the face table "
-        "below)",
-        "contacts 0.3 (rubble collisions lose energy as in the paper's restitution); bonds 0.75: "
+        "lattice the deck does not build); the rigid face's particles 0.25 a: at 0.125 a the mean "
+        "and std of F/L move by at most 0.9 spreads between realisations and the first loading by "
+        "at most 1.5, but the sail height by 2.0-2.6 and the keel cross-section by 2.3-2.8 "
+        "(spreads of two values; the face table below)",
+        "contacts 0.3 (numerical: the paper gives no contact damping); bonds 0.75 (its Table 1): "
         "both halved, or raised to 0.6 and 1.0, the mean and std of F/L stay within the two "
-        "realisations' range, while halving breaks 2.7 spreads more bonds (the damping table below)"),
+        "realisations' range, while the one halved run broke 2.7 spreads more bonds (the damping "
+        "table below)"),
     "floe_scale_2d": DeckAdvice(
         ("contacts",), 0.3, 0.10,
         "its localisation measures are compared between runs at 2 seed-to-seed standard "

@@ -112,8 +112,7 @@ def rest_and_reactivation(delta, positions, speeds, track_length=TRACK_LENGTH,
     ``among`` (a mask over the atoms, e.g. :func:`rubble_mask`) restricts them to those atoms.
 
     Returns counts (tracked, came to rest, with a long enough trajectory, reactivated), the
-    reactivated fraction (of the particles that came to rest with a long enough trajectory, as
-    the study counts its 642 of 1200), cycles per particle, d/δ_max per direction and their
+    reactivated fraction (:func:`reactivated_fraction`), cycles per particle, d/δ_max per direction and their
     histograms (bin ``bin_width``), and a per-particle table. ``persist``: snapshots a state
     must last before it counts (:func:`persistent_rest`)."""
     x0 = positions[0, :, 0]
@@ -142,13 +141,19 @@ def rest_and_reactivation(delta, positions, speeds, track_length=TRACK_LENGTH,
         "came_to_rest": int(rested.sum()),
         "long_trajectories": int(long_enough.sum()),
         "reactivated": int(reactivated.sum()),
-        "reactivated_fraction": float(reactivated.sum() / long_enough.sum()) if long_enough.any() else float("nan"),
+        "reactivated_fraction": reactivated_fraction({"tracked": len(tracked), "reactivated": reactivated.sum()}),
         "cycles_mean": float(counted[:, 3].mean()) if len(counted) else float("nan"),
         "persist": int(persist),
         "histograms": displacement_histograms(table, min_trajectory, bin_width),
         "table_columns": ["index", "delta_rest", "pushed_after_rest", "cycles", "dW", "dD", "dL"],
         "table": table,
     }
+
+
+def reactivated_fraction(counts: dict) -> float:
+    """Of the tracked particles, those that came to rest, moved again and had a trajectory long
+    enough after the rest (the study's 642 of 1200, "about 50 %"); NaN with none tracked."""
+    return float(counts["reactivated"] / counts["tracked"]) if counts["tracked"] else float("nan")
 
 
 def displacement_histograms(table, min_trajectory=MIN_TRAJECTORY, bin_width=0.01) -> dict:

@@ -218,6 +218,12 @@ def _carry_over_dump_results(entry: dict, previous: dict | None, rest_table: Pat
         return
     entry.update({k: previous[k] for k in missing})
     entry["from_previous_summary"] = missing
+    if "rest" in missing:
+        # its fractions follow from its counts by this analysis's definition
+        rest = entry["rest"]
+        for counts in [rest, rest.get("rubble_only", {})] + rest.get("by_persistence", []):
+            if counts:
+                counts["reactivated_fraction"] = rubble.reactivated_fraction(counts)
     if "rest" in missing and rest_table.exists():
         entry["_hist"] = rubble.displacement_histograms(np.loadtxt(rest_table, ndmin=2))
 
