@@ -203,12 +203,20 @@ def sheet(kind: str, nx: int, ny: int, spacing: float, thickness: float, E: floa
     if kind == "square":
         # twisting term of the orthotropic plate, D12 + 2 D66 = GJ/a, against D for an isotropic one
         info["twist_ratio"] = Gm * rect_torsion_constant(W, h) / a / D
-    # in-plane stiffness of the bond network (axial springs EA/L) against the plate's E h
-    k_axial = E * W * h / a
+    # in-plane stiffness of the bond network against the plate's E h: each beam resists stretch
+    # with k_n = E W h / a and, its ends held at the lattice's rotation, a transverse offset with
+    # k_s = 12 E I_w / a^3 (Euler-Bernoulli, in-plane I_w = h W^3/12), so k_s/k_n = (W/a)^2
+    k_n = E * W * h / a
+    k_s = k_n * (W / a) ** 2
     if kind == "square":
-        info["membrane_ratio"] = k_axial / (E * h)
+        # uniaxial along a lattice axis: only the bonds along it stretch
+        info["membrane_ratio"] = k_n / (E * h)
+        info["in_plane_poisson"] = 0.0
     else:
-        info["membrane_ratio"] = 2.0 * k_axial / (math.sqrt(3.0) * E * h)
+        # affine strain of the 3-orientation lattice: Lame lambda = sqrt(3)(k_n - k_s)/4,
+        # mu = sqrt(3)(k_n + k_s)/4 (per width), so E_2D = 2 sqrt(3) k_n (k_n + k_s)/(3 k_n + k_s)
+        info["membrane_ratio"] = 2.0 * math.sqrt(3.0) * k_n * (k_n + k_s) / (3.0 * k_n + k_s) / (E * h)
+        info["in_plane_poisson"] = (k_n - k_s) / (3.0 * k_n + k_s)
     return Sheet(kind=kind, spacing=a, thickness=h, E=E, nu=nu, rho_ice=rho_ice, positions=pos,
                  bonds=bonds, mass=mass, radius=np.full(len(pos), r), cell_area=cell, width=W,
                  height=h, D_target=D, D_lattice=D_lat, info=info)

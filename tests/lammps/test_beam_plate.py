@@ -142,6 +142,61 @@ def test_floating_plate_on_ice_buoyancy(make_lmp, tmp_path):
     assert z_float - x[ic, 2] == pytest.approx(w0, rel=0.05)
 
 
+def test_sheet_in_plane_stiffness_and_poisson_ratio(make_lmp, tmp_path):
+    """A hexagonal sheet (15 x 17 particles) pulled apart in its plane by equal and opposite
+    edge forces (uniaxial stress of 1e-5 E), relaxed to rest: the interior's strains give the
+    in-plane modulus E_2D and Poisson ratio the builder states (docs/lattice.md). Its beams
+    resist a transverse offset as well as stretch (k_s/k_n = (W/a)^2 = 0.44 here), which lifts
+    E_2D to 0.96 E h from the 0.77 of axial springs alone and lowers the Poisson ratio from 1/3
+    to 0.16. Checked within 2 % on E_2D; within 0.02 on the Poisson ratio, which the free
+    edges and the point loads of the edge particles lower by 0.009 at this size (0.005 at
+    25 x 29)."""
+    a, h, E, nu = 1.0, 0.5, 1.0e9, 0.3
+    s = lattice.sheet("hexagonal", 15, 17, a, h, E, nu)
+    s.write_data(tmp_path / "sheet.data")
+    x0 = s.positions
+    left = np.nonzero(x0[:, 0] < x0[:, 0].min() + 0.6 * a)[0]
+    right = np.nonzero(x0[:, 0] > x0[:, 0].max() - 0.6 * a)[0]
+    width_y = 17 * a * math.sqrt(3) / 2
+    pull = 1e-5 * E * h * width_y
+    m = float(s.mass[0])
+    omega = math.sqrt(E * s.width * h / a / m)
+    lmp = make_lmp()
+    lmp.commands_string(f"""
+units si
+boundary f f f
+atom_style bpm/sphere
+atom_modify map array
+newton on off
+comm_modify vel yes
+read_data {tmp_path / "sheet.data"}
+pair_style zero {2 * a}
+pair_coeff * *
+special_bonds lj 1 1 1 coul 1 1 1
+bond_style ice/beam break no
+{s.bond_coeff(sigma_t=1e12, tau_s=1e12, zeta=0.5)}
+group left id {' '.join(str(i + 1) for i in left)}
+group right id {' '.join(str(i + 1) for i in right)}
+fix integrate all nve/bpm/sphere
+fix pull_left left addforce {-pull / len(left)!r} 0 0
+fix pull_right right addforce {pull / len(right)!r} 0 0
+fix relax all viscous {0.3 * m * omega!r}
+compute dtc all ice/timestep
+run 0
+timestep $(0.5*c_dtc)
+run $(ceil({6000 / omega!r}/dt))
+""")
+    u = atoms_by_id(lmp) - x0
+    span = x0.max(axis=0) - x0.min(axis=0)
+    inner = np.all(np.abs(x0[:, :2] - x0[:, :2].mean(axis=0)) < 0.25 * span[:2], axis=1)
+    strain_x = np.polyfit(x0[inner, 0], u[inner, 0], 1)[0]
+    strain_y = np.polyfit(x0[inner, 1], u[inner, 1], 1)[0]
+    print(f"in-plane: E_2D/(E h) = {pull / width_y / strain_x / (E * h):.4f} (builder {s.info['membrane_ratio']:.4f}), "
+          f"Poisson {-strain_y / strain_x:.4f} (builder {s.info['in_plane_poisson']:.4f})")
+    assert pull / width_y / strain_x == pytest.approx(s.info["membrane_ratio"] * E * h, rel=0.02)
+    assert -strain_y / strain_x == pytest.approx(s.info["in_plane_poisson"], abs=0.02)
+
+
 @pytest.mark.parametrize("nx,ny", [(10, 9), (7, 12)])
 def test_hexagonal_bonds_are_the_six_nearest_neighbours(nx, ny):
     """Bond count of the hexagonal lattice: (nx-1) per row and 2nx-1 between two rows; every
