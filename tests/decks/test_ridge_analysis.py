@@ -454,9 +454,14 @@ def test_committed_statistics_are_those_of_the_committed_records():
     summary_file = RESULTS / "summary.json"
     summary = json.loads(summary_file.read_text())
     assert summary["runs"], "no committed runs"
+    from icedem.ridge import study
+
     for run in summary["runs"]:
         rec = records.read_force(RESULTS / "runs" / run["run"])
         assert run["delta_reached"] == pytest.approx(rec["delta"][-1])
+        # the closed-form bounds of the run's variables and its first failure from its records
+        assert run["bounds"] == pytest.approx(study.closed_form_bounds(study._variables(RESULTS / "runs" / run["run"])), rel=1e-12)
+        assert run["first_failure"] == study.first_failure(RESULTS / "runs" / run["run"])
         if run.get("mean_F_per_L") is not None:
             mean, std = records.force_statistics(rec["delta"], rec["F_per_L"], run["window"])
             assert run["mean_F_per_L"] == pytest.approx(mean, rel=1e-9)
@@ -518,6 +523,30 @@ def test_analysis_without_dumps_keeps_what_the_committed_dumps_gave(tmp_path):
     force.write_text("\n".join(lines[: len(lines) // 2]) + "\n")
     cut = study.analyse(tmp_path / "runs", tuple(committed["window"]), figures)["runs"][0]
     assert "from_previous_summary" not in cut and "rest" not in cut and cut["geometry"] == []
+
+
+def test_closed_form_bounds_of_a_plate_with_a_known_characteristic_length():
+    """h = 1 m and E chosen for l = (D/(rho_w g))^(1/4) = 2 m: buckling 2 sqrt(rho_w g D) =
+    8 rho_w g (N/m), crushing sigma_p h, and the floating beam's edge load at flexural failure
+    sigma_t h^2/6 over the largest moment per unit edge load, found here by maximising
+    M(x) = exp(-lam x) sin(lam x)/lam (lam = 1/(sqrt(2) l)) on a grid; frictionless sliding on
+    the 30° face gives F/F_z = tan 30°."""
+    from icedem.ridge import study
+
+    rho_w, g, nu, ell = 1000.0, 10.0, 0.3, 2.0
+    E = 12 * (1 - nu**2) * rho_w * g * ell**4
+    var = {"h": 1.0, "E": E, "nu": nu, "rho_w": rho_w, "gravity": g, "sigma_p": 4e4, "sigma_t": 1.2e5, "mu": 0.0}
+    out = study.closed_form_bounds(var)
+    lam = 1 / (math.sqrt(2) * ell)
+    x = np.linspace(0.0, 10 * ell, 200001)
+    moment = np.exp(-lam * x) * np.sin(lam * x) / lam
+    assert out["characteristic_length_m"] == pytest.approx(ell, rel=1e-12)
+    assert out["buckling_N_per_m"] == pytest.approx(8 * rho_w * g, rel=1e-12)
+    assert out["crushing_N_per_m"] == pytest.approx(4e4)
+    assert out["flexural_vertical_N_per_m"] == pytest.approx(1.2e5 / 6 / moment.max(), rel=1e-8)
+    assert out["flexural_crack_distance_m"] == pytest.approx(x[np.argmax(moment)], abs=1e-3)
+    assert out["flexural_horizontal_N_per_m"] == pytest.approx(out["flexural_vertical_N_per_m"] * math.tan(math.pi / 6), rel=1e-12)
+    assert records.sliding_inclination(0.6) == pytest.approx(1.8014, abs=1e-4)
 
 
 def test_thickness_series_fits_the_power_law_of_known_means(tmp_path):

@@ -106,10 +106,18 @@ def first_contact(record: dict) -> float:
     return float(record["delta"][loaded[0]]) if len(loaded) else float("nan")
 
 
+def sliding_inclination(mu: float, slope_deg: float = 30.0) -> float:
+    """F/F_z of ice sliding down a smooth face at ``slope_deg`` with friction ``mu`` (the load
+    normal to the face plus its friction): (sin a + mu cos a)/(cos a - mu sin a), 1.80 at
+    mu = 0.6 on 30°."""
+    a = np.radians(slope_deg)
+    return float((np.sin(a) + mu * np.cos(a)) / (np.cos(a) - mu * np.sin(a)))
+
+
 def load_inclination(record: dict) -> float:
     """Sum of F/L over sum of Fz/L over the records with a force on the floe: the load's mean
-    inclination. Ice sliding down a smooth 30° face with friction mu loads it with
-    F/Fz = (sin 30° + mu cos 30°)/(cos 30° - mu sin 30°), 1.80 at mu = 0.6; NaN before contact."""
+    inclination, against :func:`sliding_inclination` for ice sliding on the face; NaN before
+    contact."""
     loaded = record["F_per_L"] > 0.0
     vertical = record["Fz_per_L"][loaded].sum()
     return float(record["F_per_L"][loaded].sum() / vertical) if loaded.any() and vertical != 0.0 else float("nan")

@@ -60,6 +60,7 @@ def run_summary(rundir: Path, window) -> dict:
              "first_contact_delta": records.first_contact(rec),
              "first_peak_over_later_mean": records.first_peak_ratio(rec),
              "F_over_Fz": records.load_inclination(rec),
+             "bounds": closed_form_bounds(_variables(rundir)), "first_failure": first_failure(rundir),
              "mean_F_per_L": None, "std_F_per_L": None}
     if list(rundir.glob("ridge.*.lammpstrj")):
         # the front position against the face: the initial sheet's deepest pass of the floe's outline
@@ -321,6 +322,53 @@ def window_statistics(rundir: Path, window) -> dict:
     return {"mean_F_per_L": mean, "std_F_per_L": std,
             "std_F_per_L_smoothed_0.2m": records.smoothed_std(rec["delta"], rec["F_per_L"], window),
             "broken_bonds": int(rec["broken"][upto][-1]), "deepest_ice_m": float(rec["z_min"][upto].min())}
+
+
+# largest bending moment of a semi-infinite floating beam under a vertical load P at its free
+# edge, over P l: M(x) = -(P/lam) exp(-lam x) sin(lam x), lam = 1/(sqrt(2) l), at lam x = pi/4
+# (Hetenyi 1946, beams on elastic foundation)
+EDGE_LOAD_MOMENT = float(np.sqrt(2.0) * np.exp(-np.pi / 4) * np.sin(np.pi / 4))
+
+
+def closed_form_bounds(var: dict) -> dict:
+    """The closed-form loads per metre of ridge of the mechanisms that could set the ridging
+    force, for a run's variables: crushing of the whole thickness sigma_p h; buckling of the
+    floating plate 2 sqrt(rho_w g D); the flexural failure of a floating beam under a vertical
+    line load at its edge, sigma_t h^2/6 = EDGE_LOAD_MOMENT P l (l = (D/(rho_w g))^(1/4)), at
+    lam x = pi/4 from the edge, and as a horizontal load through ice sliding on the 30° face."""
+    h, E, nu = float(var["h"]), float(var["E"]), float(var["nu"])
+    rho_w, g = float(var["rho_w"]), float(var["gravity"])
+    D = E * h**3 / (12.0 * (1.0 - nu**2))
+    ell = (D / (rho_w * g)) ** 0.25
+    vertical = float(var["sigma_t"]) * h**2 / 6.0 / (EDGE_LOAD_MOMENT * ell)
+    return {"crushing_N_per_m": float(var["sigma_p"]) * h,
+            "buckling_N_per_m": 2.0 * float(np.sqrt(rho_w * g * D)),
+            "characteristic_length_m": ell,
+            "flexural_vertical_N_per_m": vertical,
+            "flexural_horizontal_N_per_m": vertical * records.sliding_inclination(float(var["mu"])),
+            "flexural_crack_distance_m": np.pi / 4 * np.sqrt(2.0) * ell,
+            "sliding_inclination": records.sliding_inclination(float(var["mu"]))}
+
+
+def first_failure(rundir: Path, span: float = 2.0, burst: float = 0.05) -> dict:
+    """How the sheet first fails: the largest F/L within ``span`` m of push after first contact
+    and F_z/L at it, the δ of the first bond break, and the breaks within ``burst`` m of push of
+    it (their count and their extent in x and y, m; the lip is at x = 0)."""
+    var = _variables(rundir)
+    rec = records.read_force(rundir)
+    start = records.first_contact(rec)
+    window = np.nonzero((rec["delta"] >= start) & (rec["delta"] <= start + span))[0]
+    peak = window[np.argmax(rec["F_per_L"][window])]
+    out = {"first_peak_F_per_L": float(rec["F_per_L"][peak]), "first_peak_Fz_per_L": float(rec["Fz_per_L"][peak]),
+           "first_peak_delta": float(rec["delta"][peak])}
+    rows = breaks(rundir)
+    if len(rows):
+        pushed = rows[:, 2] * float(var["v"]) * float(var["dt"])
+        first = rows[pushed <= pushed[0] + burst]
+        out.update(first_break_delta=float(pushed[0]), first_burst_breaks=int(len(first)),
+                   first_burst_x_m=[float(first[:, 4].min()), float(first[:, 4].max())],
+                   first_burst_y_m=[float(first[:, 5].min()), float(first[:, 5].max())])
+    return out
 
 
 def first_loading_statistics(rundir: Path, upto: float, span: float = 2.0) -> dict:
