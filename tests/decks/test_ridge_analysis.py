@@ -549,6 +549,30 @@ def test_closed_form_bounds_of_a_plate_with_a_known_characteristic_length():
     assert records.sliding_inclination(0.6) == pytest.approx(1.8014, abs=1e-4)
 
 
+def test_committed_pass_beyond_the_lip_is_the_seat_in_a_flat_face_hollow():
+    """No committed run passes the floe's outline beyond the lip deeper than the geometric seat
+    of a sheet particle (radius R) in the square hollow of four flat-face spheres (radius r_f,
+    spacing 2 r_f), r_f - (sqrt((R + r_f)^2 - 2 r_f^2) - R), plus a resting contact's overlap
+    (under 1e-4 a), and the runs pushed the whole way reach it: the largest pass measures the
+    face's bumps, not entry into the floe."""
+    from icedem.ridge import study
+
+    summary = json.loads((RESULTS / "summary.json").read_text())
+    checked = 0
+    for run in summary["runs"]:
+        if run.get("max_floe_penetration_beyond_lip_a") is None:
+            continue
+        var = study._variables(RESULTS / "runs" / run["run"])
+        R = 0.5 * (1 - 2 * math.sqrt(2) * float(var["jitter"]))
+        r_f = 0.5 * float(var["flat_d"])
+        seat = r_f - (math.sqrt((R + r_f) ** 2 - 2 * r_f**2) - R)
+        assert run["max_floe_penetration_beyond_lip_a"] - seat < 1e-4
+        if run["delta_reached"] >= 60.0 - 1e-9:
+            assert run["max_floe_penetration_beyond_lip_a"] >= seat
+            checked += 1
+    assert checked
+
+
 def test_thickness_series_fits_the_power_law_of_known_means(tmp_path):
     """Runs at three thicknesses whose F/L over the window is 2 kN/m (h/1 m)^1.5 (one run at two
     of them, two runs about that mean at the third): the per-h means and the fitted exponent and
