@@ -510,9 +510,11 @@ def test_analysis_without_dumps_keeps_what_the_committed_dumps_gave(tmp_path):
         if (RESULTS / f"rest_{name}.txt").exists():
             shutil.copy(RESULTS / f"rest_{name}.txt", figures)
     again = json.loads(json.dumps(study.analyse(tmp_path / "runs", tuple(committed["window"]), figures)))
+    assert [r["run"] for r in again["runs"]] == names
     for old, new in zip(committed["runs"], again["runs"]):
         carried = new.pop("from_previous_summary", [])
         assert set(carried) <= set(study.DUMP_RESULTS)
+        assert carried or not any(k in old for k in study.DUMP_RESULTS)
         assert new == {k: v for k, v in old.items() if k != "from_previous_summary"}
     assert again["per_L"] == committed["per_L"]
     if any("rest" in run for run in committed["runs"]):
@@ -527,10 +529,12 @@ def test_analysis_without_dumps_keeps_what_the_committed_dumps_gave(tmp_path):
 
 def test_closed_form_bounds_of_a_plate_with_a_known_characteristic_length():
     """h = 1 m and E chosen for l = (D/(rho_w g))^(1/4) = 2 m: buckling 2 sqrt(rho_w g D) =
-    8 rho_w g (N/m), crushing sigma_p h, and the floating beam's edge load at flexural failure
-    sigma_t h^2/6 over the largest moment per unit edge load, found here by maximising
-    M(x) = exp(-lam x) sin(lam x)/lam (lam = 1/(sqrt(2) l)) on a grid; frictionless sliding on
-    the 30° face gives F/F_z = tan 30°."""
+    8 rho_w g (N/m; a free edge half that), crushing sigma_p h, and the floating beam's edge
+    load at flexural failure sigma_t h^2/6 over the largest moment per unit edge load. That
+    moment is found here from the deflection w = (2 P lam/k) exp(-lam x) cos(lam x)
+    (lam = 1/(sqrt(2) l)), checked on a grid to solve D w_xxxx + k w = 0 with no moment and the
+    shear P at the edge, as M = D w_xx; frictionless sliding on the 30° face gives F/F_z =
+    tan 30°, and friction beyond cot 30° stops the ice sliding."""
     from icedem.ridge import study
 
     rho_w, g, nu, ell = 1000.0, 10.0, 0.3, 2.0
@@ -538,15 +542,45 @@ def test_closed_form_bounds_of_a_plate_with_a_known_characteristic_length():
     var = {"h": 1.0, "E": E, "nu": nu, "rho_w": rho_w, "gravity": g, "sigma_p": 4e4, "sigma_t": 1.2e5, "mu": 0.0}
     out = study.closed_form_bounds(var)
     lam = 1 / (math.sqrt(2) * ell)
-    x = np.linspace(0.0, 10 * ell, 200001)
-    moment = np.exp(-lam * x) * np.sin(lam * x) / lam
+    D, k, P = E / (12 * (1 - nu**2)), rho_w * g, 1.0
+    x = np.linspace(0.0, 10 * ell, 4001)
+    dx = x[1] - x[0]
+    w = 2 * P * lam / k * np.exp(-lam * x) * np.cos(lam * x)
+    d2 = np.gradient(np.gradient(w, dx), dx)
+    d4 = np.gradient(np.gradient(d2, dx), dx)
+    inner = slice(10, -10)
+    assert np.max(np.abs(D * d4[inner] + k * w[inner])) < 1e-4 * k * w[0]
+    moment = D * d2 / P                                      # bending moment per unit edge load
+    x_fine = np.linspace(0.0, 10 * ell, 400001)
+    moment_fine = np.exp(-lam * x_fine) * np.sin(lam * x_fine) / lam    # D w_xx in closed form
+    assert np.max(np.abs(moment[inner] - moment_fine[::100][inner])) < 1e-4 * moment_fine.max()
+    assert moment_fine[0] == 0.0                                  # no moment at the free edge
+    assert (moment_fine[1] - moment_fine[0]) / (x_fine[1] - x_fine[0]) == pytest.approx(P, rel=1e-4)   # shear P
     assert out["characteristic_length_m"] == pytest.approx(ell, rel=1e-12)
     assert out["buckling_N_per_m"] == pytest.approx(8 * rho_w * g, rel=1e-12)
+    assert out["buckling_free_edge_N_per_m"] == pytest.approx(4 * rho_w * g, rel=1e-12)
+    assert out["flexural_vertical_lattice_N_per_m"] == pytest.approx(out["flexural_vertical_N_per_m"] / (1 - nu**2), rel=1e-12)
     assert out["crushing_N_per_m"] == pytest.approx(4e4)
-    assert out["flexural_vertical_N_per_m"] == pytest.approx(1.2e5 / 6 / moment.max(), rel=1e-8)
-    assert out["flexural_crack_distance_m"] == pytest.approx(x[np.argmax(moment)], abs=1e-3)
+    assert out["flexural_vertical_N_per_m"] == pytest.approx(1.2e5 / 6 / moment_fine.max(), rel=1e-9)
+    assert out["flexural_crack_distance_m"] == pytest.approx(x_fine[np.argmax(moment_fine)], abs=1e-4)
     assert out["flexural_horizontal_N_per_m"] == pytest.approx(out["flexural_vertical_N_per_m"] * math.tan(math.pi / 6), rel=1e-12)
     assert records.sliding_inclination(0.6) == pytest.approx(1.8014, abs=1e-4)
+    assert records.sliding_inclination(2.0) == math.inf
+
+
+def test_first_failure_before_any_contact_or_break_is_empty(tmp_path):
+    """A run that has not reached the floe: no first peak and no first break, every key None
+    (the analysis of a run in progress goes on)."""
+    from icedem.ridge import study
+
+    d = tmp_path / "L10_r1"
+    d.mkdir()
+    rows = [f"{k} {0.01 * k} 0 0 0 0 0.01 0 0 -1" for k in range(50)]
+    (d / "ridge_force.txt").write_text("\n".join(["# " + " ".join(records.COLUMNS)] + rows) + "\n")
+    (d / "run.json").write_text(json.dumps({"variables": {"v": 0.16, "dt": 5e-5}}))
+    out = study.first_failure(d)
+    assert set(out) >= {"first_peak_F_per_L", "first_break_delta", "first_burst_x_m"}
+    assert all(v is None for v in out.values())
 
 
 def test_committed_pass_beyond_the_lip_is_the_seat_in_a_flat_face_hollow():

@@ -111,7 +111,8 @@ def sliding_inclination(mu: float, slope_deg: float = 30.0) -> float:
     normal to the face plus its friction): (sin a + mu cos a)/(cos a - mu sin a), 1.80 at
     mu = 0.6 on 30°."""
     a = np.radians(slope_deg)
-    return float((np.sin(a) + mu * np.cos(a)) / (np.cos(a) - mu * np.sin(a)))
+    below = np.cos(a) - mu * np.sin(a)
+    return float((np.sin(a) + mu * np.cos(a)) / below) if below > 0 else float("inf")   # ice cannot slide
 
 
 def load_inclination(record: dict) -> float:
@@ -123,15 +124,25 @@ def load_inclination(record: dict) -> float:
     return float(record["F_per_L"][loaded].sum() / vertical) if loaded.any() and vertical != 0.0 else float("nan")
 
 
+def first_peak(record: dict, span: float = 2.0) -> int | None:
+    """Index of the largest F/L within ``span`` m of ice pushed after first contact; None
+    before contact."""
+    start = first_contact(record)
+    if not np.isfinite(start):
+        return None
+    window = np.nonzero((record["delta"] >= start) & (record["delta"] <= start + span))[0]
+    return int(window[np.argmax(record["F_per_L"][window])])
+
+
 def first_peak_ratio(record: dict, span: float = 2.0, later=None):
     """Largest F/L within ``span`` m of ice pushed after first contact, over the mean F/L of the
     ``later`` window (default: from first contact + span to the end). With a true slope the
     study expects no initial peak: a ratio near or below the later peaks' ratio."""
     delta, force = record["delta"], record["F_per_L"]
-    start = first_contact(record)
-    if not np.isfinite(start):
+    peak = first_peak(record, span)
+    if peak is None:
         return float("nan")
-    first = force[(delta >= start) & (delta <= start + span)].max()
+    first, start = force[peak], first_contact(record)
     lo, hi = later or (start + span, delta[-1])
     rest = force[(delta > lo) & (delta <= hi)]
     return float(first / rest.mean()) if len(rest) and rest.mean() > 0 else float("nan")

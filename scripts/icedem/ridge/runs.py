@@ -251,7 +251,8 @@ PROGRESS_TIME = re.compile(r"^ridge_3d: progress: .*; ([0-9.]+) min so far", re.
 
 def wall_time(rundir: Path, meta: dict) -> float:
     """Wall seconds of a run's sittings: as timed, or for a sitting that was killed or still
-    runs the time of its log's last progress line (its work up to its last chunk), 0 before one."""
+    runs the time of its log's last progress line (its push up to its last chunk, from the end
+    of its scene build; not its start-up, nor its work past that chunk), 0 before one."""
     total = 0.0
     for sitting in meta["sittings"]:
         if sitting["wall_s"] is not None:

@@ -195,10 +195,12 @@ def analyse(root: Path, window=(30.0, 60.0), figures: Path | None = None) -> dic
         summary["std_ratio_shortest_over_longest"] = by_l[short]["std_F_per_L"] / by_l[long_]["std_F_per_L"]
     plot_force_records(rundirs, entries, figures / "ridge_force_per_length.png")
     plot_failure_positions(rundirs, figures / "ridge_failure_positions.png")
-    with_rest = [e for e in entries if "_hist" in e]
-    if with_rest:
-        plot_rest_histograms(with_rest, figures / "ridge_rest_displacement.png")
-        plot_rest_persistence(with_rest, figures / "ridge_rest_persistence.png")
+    with_hist = [e for e in entries if "_hist" in e]
+    if with_hist:
+        plot_rest_histograms(with_hist, figures / "ridge_rest_displacement.png")
+    with_scan = [e for e in entries if "by_persistence" in e.get("rest", {})]
+    if with_scan:
+        plot_rest_persistence(with_scan, figures / "ridge_rest_persistence.png")
     for e in entries:
         e.pop("_hist", None)
     summary_file.write_text(json.dumps(summary, indent=1))
@@ -206,6 +208,8 @@ def analyse(root: Path, window=(30.0, 60.0), figures: Path | None = None) -> dic
 
 
 DUMP_RESULTS = ("rest", "geometry", "max_floe_penetration_a", "max_floe_penetration_beyond_lip_a")
+# what a previous summary's entry must share with this one to be of the same record
+SAME_RECORD = ("seed", "delta_reached", "broken_bonds", "deepest_ice_m", "first_contact_delta", "max_overlap_ice_a")
 
 
 def _carry_over_dump_results(entry: dict, previous: dict | None, rest_table: Path) -> None:
@@ -213,12 +217,20 @@ def _carry_over_dump_results(entry: dict, previous: dict | None, rest_table: Pat
     runs were parked left none) keeps what its dumps gave in the previous summary, when that
     summary is of the same force record; its displacement histograms come from its committed
     rest table. Without either, the entry has no rest, geometry or penetration results."""
-    missing = [k for k in DUMP_RESULTS if entry.get(k, []) == [] and previous and previous.get(k) not in (None, [])]
-    same = previous is not None and all(previous.get(k) == entry[k] for k in ("delta_reached", "broken_bonds", "deepest_ice_m"))
+    if previous is None:
+        return
+    missing = [k for k in DUMP_RESULTS if entry.get(k, []) == [] and k in previous and previous[k] != []]
+    if previous.get("rest", {}).get("persist", REST_PERSIST) != REST_PERSIST:
+        missing = [k for k in missing if k != "rest"]           # counted another way: not carried
+    same = all(previous.get(k) == entry[k] for k in SAME_RECORD)
     if not missing or not same:
         return
     entry.update({k: previous[k] for k in missing})
     entry["from_previous_summary"] = missing
+    ordered = {k: entry[k] for k in previous if k in entry}       # the previous summary's order
+    ordered.update(entry)
+    entry.clear()
+    entry.update(ordered)
     if "rest" in missing:
         # its fractions follow from its counts by this analysis's definition
         rest = entry["rest"]
@@ -325,17 +337,21 @@ def window_statistics(rundir: Path, window) -> dict:
 
 
 # largest bending moment of a semi-infinite floating beam under a vertical load P at its free
-# edge, over P l: M(x) = -(P/lam) exp(-lam x) sin(lam x), lam = 1/(sqrt(2) l), at lam x = pi/4
-# (Hetenyi 1946, beams on elastic foundation)
-EDGE_LOAD_MOMENT = float(np.sqrt(2.0) * np.exp(-np.pi / 4) * np.sin(np.pi / 4))
+# edge, over P l: M(x) = -(P/lam) exp(-lam x) sin(lam x), lam = 1/(sqrt(2) l), at lam x = pi/4,
+# sqrt(2) exp(-pi/4) sin(pi/4) = exp(-pi/4) (Hetenyi 1946, beams on elastic foundation)
+EDGE_LOAD_MOMENT = float(np.exp(-np.pi / 4))
 
 
 def closed_form_bounds(var: dict) -> dict:
     """The closed-form loads per metre of ridge of the mechanisms that could set the ridging
     force, for a run's variables: crushing of the whole thickness sigma_p h; buckling of the
-    floating plate 2 sqrt(rho_w g D); the flexural failure of a floating beam under a vertical
-    line load at its edge, sigma_t h^2/6 = EDGE_LOAD_MOMENT P l (l = (D/(rho_w g))^(1/4)), at
-    lam x = pi/4 from the edge, and as a horizontal load through ice sliding on the 30° face."""
+    floating plate, 2 sqrt(rho_w g D) for an infinite plate (or a hinged edge) and sqrt(rho_w g D)
+    for a free edge; the flexural failure of a floating beam under a vertical line load at its
+    edge, sigma_t h^2/6 = EDGE_LOAD_MOMENT P l (l = (D/(rho_w g))^(1/4)), at lam x = pi/4 from
+    the edge, and as a horizontal load through ice sliding on the 30° face. The lattice's bonds
+    along the bending carry the fibre stress E h kappa/2 where the plate's is
+    E h kappa/(2(1 - nu^2)) at the same D, so its straight edge fails at 1/(1 - nu^2) of the
+    plate's load (``flexural_vertical_lattice_N_per_m``)."""
     h, E, nu = float(var["h"]), float(var["E"]), float(var["nu"])
     rho_w, g = float(var["rho_w"]), float(var["gravity"])
     D = E * h**3 / (12.0 * (1.0 - nu**2))
@@ -343,8 +359,10 @@ def closed_form_bounds(var: dict) -> dict:
     vertical = float(var["sigma_t"]) * h**2 / 6.0 / (EDGE_LOAD_MOMENT * ell)
     return {"crushing_N_per_m": float(var["sigma_p"]) * h,
             "buckling_N_per_m": 2.0 * float(np.sqrt(rho_w * g * D)),
+            "buckling_free_edge_N_per_m": float(np.sqrt(rho_w * g * D)),
             "characteristic_length_m": ell,
             "flexural_vertical_N_per_m": vertical,
+            "flexural_vertical_lattice_N_per_m": vertical / (1.0 - nu**2),
             "flexural_horizontal_N_per_m": vertical * records.sliding_inclination(float(var["mu"])),
             "flexural_crack_distance_m": np.pi / 4 * np.sqrt(2.0) * ell,
             "sliding_inclination": records.sliding_inclination(float(var["mu"]))}
@@ -356,11 +374,12 @@ def first_failure(rundir: Path, span: float = 2.0, burst: float = 0.05) -> dict:
     it (their count and their extent in x and y, m; the lip is at x = 0)."""
     var = _variables(rundir)
     rec = records.read_force(rundir)
-    start = records.first_contact(rec)
-    window = np.nonzero((rec["delta"] >= start) & (rec["delta"] <= start + span))[0]
-    peak = window[np.argmax(rec["F_per_L"][window])]
-    out = {"first_peak_F_per_L": float(rec["F_per_L"][peak]), "first_peak_Fz_per_L": float(rec["Fz_per_L"][peak]),
-           "first_peak_delta": float(rec["delta"][peak])}
+    peak = records.first_peak(rec, span)
+    out = dict.fromkeys(("first_peak_F_per_L", "first_peak_Fz_per_L", "first_peak_delta", "first_break_delta",
+                         "first_burst_breaks", "first_burst_x_m", "first_burst_y_m"))
+    if peak is not None:
+        out.update(first_peak_F_per_L=float(rec["F_per_L"][peak]), first_peak_Fz_per_L=float(rec["Fz_per_L"][peak]),
+                   first_peak_delta=float(rec["delta"][peak]))
     rows = breaks(rundir)
     if len(rows):
         pushed = rows[:, 2] * float(var["v"]) * float(var["dt"])
