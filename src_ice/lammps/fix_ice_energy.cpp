@@ -20,7 +20,6 @@ namespace {
 // the Term each Work block belongs to
 constexpr int WORK_TERM[FixIceEnergy::NWORK] = {FixIceEnergy::NORMAL_DAMPING, FixIceEnergy::TANGENTIAL,
                                                 FixIceEnergy::BOND_DAMPING, FixIceEnergy::DRAG};
-constexpr int NRECORD = 6 * FixIceEnergy::NWORK;
 constexpr int NRESTART = FixIceEnergy::NTERM + 2 * FixIceEnergy::NCARRIER;
 }    // namespace
 
@@ -47,6 +46,7 @@ FixIceEnergy::FixIceEnergy(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, a
 FixIceEnergy::~FixIceEnergy()
 {
   memory->destroy(record);
+  memory->destroy(touched);
 }
 
 int FixIceEnergy::setmask()
@@ -54,7 +54,8 @@ int FixIceEnergy::setmask()
   return PRE_FORCE | MIN_PRE_FORCE | END_OF_STEP;
 }
 
-// sum over owned atoms of F . v + T . omega for each work block of the record
+// sum over owned atoms of F . v + T . omega for each work block of the record, in the atoms'
+// order (an atom without entries adds nothing)
 void FixIceEnergy::power(double *p) const
 {
   double **v = atom->v;
@@ -62,6 +63,7 @@ void FixIceEnergy::power(double *p) const
   const bool spin = atom->omega_flag != 0;
   for (int w = 0; w < NWORK; w++) p[w] = 0.0;
   for (int i = 0; i < atom->nlocal; i++) {
+    if (!touched[i]) continue;
     const double *row = record[i];
     for (int w = 0; w < NWORK; w++, row += 6) {
       double q = row[0] * v[i][0] + row[1] * v[i][1] + row[2] * v[i][2];
@@ -71,15 +73,30 @@ void FixIceEnergy::power(double *p) const
   }
 }
 
-// before the styles add this evaluation's forces: an empty record for every owned atom
+// before the styles add this evaluation's forces: an empty record for every owned atom (the
+// rows opened by the last evaluation are closed; the atoms may have been sorted since, which
+// the flags, indexed by slot, do not mind)
 void FixIceEnergy::clear_record()
 {
   if (atom->nmax > nmax_record) {
     nmax_record = atom->nmax;
     memory->destroy(record);
+    memory->destroy(touched);
     memory->create(record, nmax_record, NRECORD, "ice/energy:record");
+    memory->create(touched, nmax_record, "ice/energy:touched");
+    std::memset(touched, 0, nmax_record);
+    opened.clear();
   }
-  if (atom->nlocal > 0) std::memset(record[0], 0, sizeof(double) * NRECORD * atom->nlocal);
+  for (const int i : opened) touched[i] = 0;
+  opened.clear();
+}
+
+// the first entry of atom i in this evaluation: its row starts empty
+void FixIceEnergy::open_row(int i)
+{
+  touched[i] = 1;
+  opened.push_back(i);
+  std::memset(record[i], 0, sizeof(double) * NRECORD);
 }
 
 void FixIceEnergy::setup_pre_force(int /*vflag*/)
@@ -168,5 +185,6 @@ void FixIceEnergy::restart(char *buf)
 
 double FixIceEnergy::memory_usage()
 {
-  return static_cast<double>(nmax_record) * NRECORD * sizeof(double);
+  return static_cast<double>(nmax_record) * (NRECORD * sizeof(double) + sizeof(char)) +
+      static_cast<double>(opened.capacity()) * sizeof(int);
 }

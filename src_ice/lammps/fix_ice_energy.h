@@ -26,6 +26,8 @@
 
 #include "core/vec3.h"
 
+#include <vector>
+
 namespace LAMMPS_NS {
 
 class FixIceEnergy : public Fix {
@@ -53,9 +55,12 @@ class FixIceEnergy : public Fix {
   void restart(char *) override;
   double memory_usage() override;
 
+  static constexpr int NRECORD = 6 * NWORK;    // doubles per atom of the record
+
   // owned atom i: add the force f and torque t that mechanism w puts on it at this evaluation
   void add_work(Work w, int i, const icedem::Vec3 &f, const icedem::Vec3 &t)
   {
+    if (!touched[i]) open_row(i);
     double *row = record[i] + 6 * w;
     row[0] += f.x, row[1] += f.y, row[2] += f.z;
     row[3] += t.x, row[4] += t.y, row[5] += t.z;
@@ -77,8 +82,14 @@ class FixIceEnergy : public Fix {
   double sums[NTERM] = {};
   double carried[NCARRIER] = {};
   bool primed[NCARRIER] = {};    // carried[] holds a previous step's springs
-  double **record = nullptr;     // per owned atom: NWORK blocks of force and torque
+  // per owned atom: NWORK blocks of force and torque, valid where touched[i] (the atoms a
+  // mechanism reported this evaluation, listed in opened): most atoms of a scene (frozen floes,
+  // intact ice out of contact) have none, and are neither cleared nor summed
+  double **record = nullptr;
+  char *touched = nullptr;
+  std::vector<int> opened;
   int nmax_record = 0;
+  void open_row(int i);
   double power_last[NWORK] = {};    // sum_i F_i . v_i + T_i . omega_i at the last evaluation
   bool setup_closed = false;        // power_last holds the setup's evaluation
   void clear_record();
