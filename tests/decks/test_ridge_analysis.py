@@ -462,6 +462,7 @@ def test_committed_statistics_are_those_of_the_committed_records():
         # the closed-form bounds of the run's variables and its first failure from its records
         assert run["bounds"] == pytest.approx(study.closed_form_bounds(study._variables(RESULTS / "runs" / run["run"])), rel=1e-12)
         assert run["first_failure"] == study.first_failure(RESULTS / "runs" / run["run"])
+        assert run["failure_coverage"] == study.failure_coverage(RESULTS / "runs" / run["run"])
         if run.get("mean_F_per_L") is not None:
             mean, std = records.force_statistics(rec["delta"], rec["F_per_L"], run["window"])
             assert run["mean_F_per_L"] == pytest.approx(mean, rel=1e-9)
@@ -566,6 +567,41 @@ def test_closed_form_bounds_of_a_plate_with_a_known_characteristic_length():
     assert out["flexural_horizontal_N_per_m"] == pytest.approx(out["flexural_vertical_N_per_m"] * math.tan(math.pi / 6), rel=1e-12)
     assert records.sliding_inclination(0.6) == pytest.approx(1.8014, abs=1e-4)
     assert records.sliding_inclination(2.0) == math.inf
+
+
+def test_failure_coverage_of_known_breaks(tmp_path):
+    """A ridge of 12 rows (a = 1 m, L = 12 sqrt(3)/2 m) pushed 20 m. In δ = 0-10 m: one bin of
+    push with a break in every row (a failure across the ridge), one with 6 breaks in one row,
+    one with 4 breaks (too few to count); none in δ = 10-20 m. Coverage: the mean of 1 and 1/12,
+    half of the failures across; the second segment has no failure."""
+    from icedem.ridge import study
+
+    d = tmp_path / "L10_r1"
+    d.mkdir()
+    dy = math.sqrt(3) / 2
+    (d / "log.1.lammps").write_text(f"ridge_3d: L = {12 * dy:.6g} m (side ice)\n")
+    (d / "run.json").write_text(json.dumps({"variables": {"a": 1.0, "v": 0.16, "dt": 5e-5}}))
+    delta = np.arange(0.0, 20.001, 0.01)
+    rows = [f"{k} {x} 1 1 0 0 0.01 0 0 -1" for k, x in enumerate(delta)]
+    (d / "ridge_force.txt").write_text("\n".join(["# " + " ".join(records.COLUMNS)] + rows) + "\n")
+    per_step = 0.16 * 5e-5
+    entries = []
+    for row in range(12):                                     # across: δ = 1.2 m
+        entries.append((1.2 + 0.001 * row, (row + 0.5) * dy))
+    for k in range(6):                                        # one row: δ = 3.1 m
+        entries.append((3.1 + 0.001 * k, 2.5 * dy))
+    for k in range(4):                                        # too few: δ = 6.3 m
+        entries.append((6.3 + 0.001 * k, 0.5 * dy))
+    lines = ["ITEM: ENTRIES c1 c2 c3 c4 c5 c6 c7 c8"]
+    for n, (x, y) in enumerate(entries):
+        step = round(x / per_step)
+        lines.append(f"{n + 1} {n + 100} {step} {step * 5e-5} -1.0 {y} -0.4 1.0")
+    (d / "ridge_breaks.0.txt").write_text("\n".join(lines) + "\n")
+    first, second = study.failure_coverage(d)
+    assert first["delta"] == [0.0, 10.0] and first["failures"] == 2
+    assert first["mean_coverage"] == pytest.approx((1 + 1 / 12) / 2, rel=1e-12)
+    assert first["fraction_across"] == pytest.approx(0.5)
+    assert second == {"delta": [10.0, 20.0], "failures": 0, "mean_coverage": None, "fraction_across": None}
 
 
 def test_first_failure_before_any_contact_or_break_is_empty(tmp_path):

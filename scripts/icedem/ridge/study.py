@@ -61,6 +61,7 @@ def run_summary(rundir: Path, window) -> dict:
              "first_peak_over_later_mean": records.first_peak_ratio(rec),
              "F_over_Fz": records.load_inclination(rec),
              "bounds": closed_form_bounds(_variables(rundir)), "first_failure": first_failure(rundir),
+             "failure_coverage": failure_coverage(rundir),
              "mean_F_per_L": None, "std_F_per_L": None}
     if list(rundir.glob("ridge.*.lammpstrj")):
         # the front position against the face: the initial sheet's deepest pass of the floe's outline
@@ -387,6 +388,37 @@ def first_failure(rundir: Path, span: float = 2.0, burst: float = 0.05) -> dict:
         out.update(first_break_delta=float(pushed[0]), first_burst_breaks=int(len(first)),
                    first_burst_x_m=[float(first[:, 4].min()), float(first[:, 4].max())],
                    first_burst_y_m=[float(first[:, 5].min()), float(first[:, 5].max())])
+    return out
+
+
+COVERAGE_BIN = 0.5        # m of push in which breaks count as one failure
+COVERAGE_MIN_BREAKS = 5   # breaks a bin needs to count as a failure
+COVERAGE_SEGMENT = 10.0   # m of push over which the coverage is reported
+
+
+def failure_coverage(rundir: Path) -> list:
+    """How much of the ridge length the sheet's failures span, per ``COVERAGE_SEGMENT`` m of
+    push the run has completed: its breaks grouped in bins of ``COVERAGE_BIN`` m of push; in each
+    bin with at least ``COVERAGE_MIN_BREAKS`` breaks, the fraction of the sheet's rows (y cells
+    of the row spacing a sqrt(3)/2 across the ridge length) holding a break. Per segment: the
+    bins counted, their mean coverage and the fraction of them covering 0.8 of the length or
+    more (a failure along a line across the whole ridge, as the study's at L = 10 m)."""
+    var = _variables(rundir)
+    rows = breaks(rundir)
+    reached = runs.delta_reached(rundir)
+    dy = float(var["a"]) * np.sqrt(3.0) / 2.0
+    n_rows = max(1, int(round(_length(rundir) / dy)))
+    pushed = rows[:, 2] * float(var["v"]) * float(var["dt"]) if len(rows) else np.zeros(0)
+    out = []
+    for lo in np.arange(0.0, reached - COVERAGE_SEGMENT + 1e-9, COVERAGE_SEGMENT):
+        cover = []
+        for b0 in np.arange(lo, lo + COVERAGE_SEGMENT - 1e-9, COVERAGE_BIN):
+            y = rows[(pushed >= b0) & (pushed < b0 + COVERAGE_BIN), 5] if len(rows) else np.zeros(0)
+            if len(y) >= COVERAGE_MIN_BREAKS:
+                cover.append(min(1.0, len(np.unique(np.floor(y / dy))) / n_rows))
+        out.append({"delta": [float(lo), float(lo + COVERAGE_SEGMENT)], "failures": len(cover),
+                    "mean_coverage": float(np.mean(cover)) if cover else None,
+                    "fraction_across": float(np.mean(np.array(cover) >= 0.8)) if cover else None})
     return out
 
 
