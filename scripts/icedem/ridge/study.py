@@ -238,8 +238,8 @@ def _carry_over_dump_results(entry: dict, previous: dict | None, rest_table: Pat
         for counts in [rest, rest.get("rubble_only", {})] + rest.get("by_persistence", []):
             if counts:
                 counts["reactivated_fraction"] = rubble.reactivated_fraction(counts)
-    if "rest" in missing and rest_table.exists():
-        entry["_hist"] = rubble.displacement_histograms(np.loadtxt(rest_table, ndmin=2))
+        if rest_table.exists():
+            entry["_hist"] = rubble.displacement_histograms(np.loadtxt(rest_table, ndmin=2))
 
 
 def plot_force_records(rundirs, entries, path: Path) -> None:
@@ -408,12 +408,12 @@ def failure_coverage(rundir: Path) -> list:
     reached = runs.delta_reached(rundir)
     dy = float(var["a"]) * np.sqrt(3.0) / 2.0
     n_rows = max(1, int(round(_length(rundir) / dy)))
-    pushed = rows[:, 2] * float(var["v"]) * float(var["dt"]) if len(rows) else np.zeros(0)
+    pushed = rows[:, 2] * float(var["v"]) * float(var["dt"])     # breaks() is (0, 8) without any
     out = []
     for lo in np.arange(0.0, reached - COVERAGE_SEGMENT + 1e-9, COVERAGE_SEGMENT):
         cover = []
         for b0 in np.arange(lo, lo + COVERAGE_SEGMENT - 1e-9, COVERAGE_BIN):
-            y = rows[(pushed >= b0) & (pushed < b0 + COVERAGE_BIN), 5] if len(rows) else np.zeros(0)
+            y = rows[(pushed >= b0) & (pushed < b0 + COVERAGE_BIN), 5]
             if len(y) >= COVERAGE_MIN_BREAKS:
                 cover.append(min(1.0, len(np.unique(np.floor(y / dy))) / n_rows))
         out.append({"delta": [float(lo), float(lo + COVERAGE_SEGMENT)], "failures": len(cover),
