@@ -436,5 +436,5 @@ double BondIceBeam::single(int type, double rsq, int i, int j, double &fforce)
 double BondIceBeam::memory_usage()
 {
   return Bond::memory_usage() + slots.memory_bytes() +
-      static_cast<double>(maxrot) * 9 * sizeof(double);
+      static_cast<double>(maxrot) * (9 * sizeof(double) + 1);
 }

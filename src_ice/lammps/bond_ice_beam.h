@@ -73,7 +73,8 @@ class BondIceBeam : public Bond, public IceBreakSource, public IceBeamSlot {
   std::vector<IceBreakListener *> breaks;   // every fix ice/beam/breaks, told of each break
 
   IceBeamSlotState<tagint> slots;    // bond-list entry -> slot, the per-bond state (ice_beam_slot_state.h)
-  double **rotm = nullptr;    // per-atom rotation matrices (3D), refreshed every step
+  double **rotm = nullptr;    // per-atom rotation matrices (3D) of the atoms of intact bonds, every step
+  std::vector<unsigned char> rot_done;    // this step's matrix of that atom is in rotm
   int maxrot = 0;
 
   void allocate();
@@ -85,7 +86,7 @@ class BondIceBeam : public Bond, public IceBreakSource, public IceBeamSlot {
   template <int DIM3, int BREAK, int DAMP, int EVFLAG> void eval(int eflag);
   template <int DIM3, int BREAK, int DAMP, int EVFLAG> void eval_avx2(int eflag);
   template <int DIM3, int BREAK, int DAMP, int EVFLAG> void eval_body(int eflag);
-  double **frame_matrices();    // 3D: every atom's rotation matrix, once per step (rotm)
+  double **frame_matrices();    // 3D: the rotation matrix of every atom of an intact bond, once per step (rotm)
   template <int DIM3, int BREAK> void book_break_energy(const double *s, int a, int b, double **orient, bool iso);
   void select_kernel();
   void (BondIceBeam::*kernel[2])(int) = {nullptr, nullptr};    // [evflag]: the loop chosen at init

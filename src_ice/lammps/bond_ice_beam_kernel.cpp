@@ -22,6 +22,7 @@
 #include "neighbor.h"
 #include "update.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -106,7 +107,8 @@ void BondIceBeam::select_kernel()
     });
 }
 
-// the rotation matrix of every owned and ghost atom, once per step (each atom has several bonds)
+// the rotation matrix of every owned and ghost atom of an intact bond, once per step (each atom
+// has several bonds; most atoms of a scene may have none: frozen floes, loose rubble)
 ICEDEM_HOT double **BondIceBeam::frame_matrices()
 {
   double **quat = atom->quat;
@@ -115,10 +117,20 @@ ICEDEM_HOT double **BondIceBeam::frame_matrices()
     maxrot = atom->nmax > nall ? atom->nmax : nall;
     memory->destroy(rotm);
     memory->create(rotm, maxrot, 9, "bond:rotm");
+    rot_done.resize(maxrot);
   }
-  for (int k = 0; k < nall; k++) {
-    const icedem::Rot3 r = icedem::rotation_matrix(icedem::quat_from_array(quat[k]));
-    for (int c = 0; c < 9; c++) rotm[k][c] = r.m[c];
+  std::fill(rot_done.begin(), rot_done.begin() + nall, 0);
+  int **bl = neighbor->bondlist;
+  const int nb = neighbor->nbondlist;
+  for (int n = 0; n < nb; n++) {
+    if (bl[n][2] <= 0) continue;
+    for (int end = 0; end < 2; end++) {
+      const int k = bl[n][end];
+      if (rot_done[k]) continue;
+      rot_done[k] = 1;
+      const icedem::Rot3 r = icedem::rotation_matrix(icedem::quat_from_array(quat[k]));
+      for (int c = 0; c < 9; c++) rotm[k][c] = r.m[c];
+    }
   }
   return rotm;
 }

@@ -10,6 +10,7 @@
 #include "error.h"
 #include "memory.h"
 #include "modify.h"
+#include "output.h"
 #include "update.h"
 
 #include <cstring>
@@ -93,10 +94,14 @@ bool FixIceVelocities::setup_velocities(double **&v, double **&omega) const
   return true;
 }
 
-// every step, just before the forces are evaluated: the velocities they will see
+// just before the forces are evaluated: the velocities they will see, at the steps whose
+// evaluation a later setup can repeat (the run's last step, a step that writes a restart file);
+// a run stopped before its last step (timer timeout) continues from the current velocities
 void FixIceVelocities::pre_force(int /*vflag*/)
 {
   prepared = false;
+  const bigint step = update->ntimestep;
+  if (step != update->laststep && !(output->restart_flag && step == output->next_restart)) return;
   double **v = atom->v, **omega = atom->omega;
   const bool spin = atom->omega_flag != 0;
   const double stamp = static_cast<double>(update->ntimestep) + 1.0;

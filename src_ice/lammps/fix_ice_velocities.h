@@ -9,11 +9,13 @@
    the full-step v(n). The setup of the next run evaluates the forces of
    step n again; a velocity-dependent force (a dashpot, a drag) must then see
    v(n-1/2) once more, or the continued run departs from the uninterrupted
-   one. This fix saves v and omega before every force evaluation, and at the
-   setup of a run hands out, per atom, the saved values where they belong to
-   the current state: saved at this step, with this time step, and with the
-   atom's velocities unchanged since the end of that run (so a 'velocity' or
-   'set' command in between is honoured). Otherwise the current values.
+   one. This fix saves v and omega before the force evaluation of a run's
+   last step and of every step that writes a restart file (no other
+   evaluation is ever repeated), and at the setup of a run hands out, per
+   atom, the saved values where they belong to the current state: saved at
+   this step, with this time step, and with the atom's velocities unchanged
+   since the end of that run (so a 'velocity' or 'set' command in between is
+   honoured). Otherwise the current values.
 
    Per atom (FixIceStore layout, migrates and goes into restart files):
    v and omega at the last evaluation, that step + 1 (0 = never), and v,

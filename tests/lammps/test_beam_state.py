@@ -80,6 +80,18 @@ def test_continued_run_and_restart_equal_the_uninterrupted_run(make_lmp, tmp_pat
     assert np.array_equal(res, ref)
     assert e_res == e_ref
 
+    # a restart file written during a run (every 500 steps of run 2000, so step 1000 is not the
+    # run's last), continued from step 1000
+    periodic = make_lmp()
+    periodic.commands_string(_damped_chain(dim) + f"restart 500 {tmp_path}/chain.*.restart\nrun 2000\n")
+    third = make_lmp()
+    third.commands_string(f"read_restart {tmp_path}/chain.1000.restart\ncomm_modify vel yes\n"
+                          f"fix integrate all nve/bpm/sphere{' disc' if dim == 2 else ''}\n"
+                          + ("fix plane all enforce2d\n" if dim == 2 else "")
+                          + "timestep 2e-5\n" + THERMO + "run 1000\n")
+    assert np.array_equal(_state(third), ref)
+    assert _ebond(third) == e_ref
+
 
 def test_undamped_chain_was_already_continuous(make_lmp):
     """Control: at zeta = 0 no force depends on velocity, so run 1000 + 1000 equals run 2000 with
