@@ -26,6 +26,31 @@ def test_force_statistics_closed_form():
         records.force_statistics(delta, force, (70.0, 80.0))
 
 
+def test_segments_of_a_run_part_way_through_the_window_and_their_ratio_between_lengths():
+    """F/L = δ sampled every 0.01 m to δ = 47 m: the 30-40 m segment is complete (mean 35, the
+    std of 1001 evenly spaced values, 0.01·sqrt(1001·1002/12)), 40-50 m is not and is left out.
+    Per L the segment's mean std over the runs through it, and the shortest over the longest L."""
+    from icedem.ridge import study
+
+    delta = np.round(np.arange(0.0, 47.0 + 1e-9, 0.01), 10)
+    segs = study.segment_statistics({"delta": delta, "F_per_L": delta.copy()}, (30.0, 60.0))
+    assert [s["window"] for s in segs] == [[30.0, 40.0]]
+    assert segs[0]["mean_F_per_L"] == pytest.approx(35.0, rel=1e-12)
+    assert segs[0]["std_F_per_L"] == pytest.approx(0.01 * math.sqrt(1001 * 1002 / 12), rel=1e-9)
+
+    def entry(length, stds):
+        return {"L": length, "mean_F_per_L": None,
+                "by_segment": [{"window": [30.0 + 10 * k, 40.0 + 10 * k], "mean_F_per_L": 5.0, "std_F_per_L": s}
+                               for k, s in enumerate(stds)]}
+
+    per_l = study.per_length([entry(10.0, [2.0, 3.0]), entry(10.0, [4.0]), entry(30.0, [1.5, 1.0])])
+    ten = next(r for r in per_l if r["L"] == 10.0)
+    assert [(s["runs"], s["std_F_per_L"]) for s in ten["by_segment"]] == [(2, 3.0), (1, 3.0)]
+    ratios = study.segment_std_ratios(per_l)
+    assert [(r["window"], r["runs"], r["ratio"]) for r in ratios] == [([30.0, 40.0], [2, 1], 2.0),
+                                                                      ([40.0, 50.0], [1, 1], 3.0)]
+
+
 def test_smoothed_std_keeps_slow_fluctuation_and_drops_fast():
     """Records every 0.016 m: a sawtooth alternating every record (std 1) averages out over
     0.2 m (13 records: what is left is the odd record's 1/13); a sine of 5 m period keeps its
@@ -469,6 +494,7 @@ def test_committed_statistics_are_those_of_the_committed_records():
             assert run["std_F_per_L"] == pytest.approx(std, rel=1e-9)
             assert run["std_F_per_L_smoothed_0.2m"] == pytest.approx(
                 records.smoothed_std(rec["delta"], rec["F_per_L"], run["window"]), rel=1e-9)
+        assert run["by_segment"] == study.segment_statistics(rec, run["window"])
         if "rest" in run:
             # the rest and reactivation counts from the committed per-particle table
             table = np.loadtxt(RESULTS / f"rest_{run['run']}.txt", ndmin=2)
@@ -489,6 +515,8 @@ def test_committed_statistics_are_those_of_the_committed_records():
             assert entry["std_F_per_L"] == pytest.approx(np.mean([r["std_F_per_L"] for r in done]), rel=1e-9)
             if len(done) > 1:
                 assert entry["spread_of_means"] == pytest.approx(np.std(means, ddof=1), rel=1e-9)
+    assert summary["per_L"] == study.per_length(summary["runs"])
+    assert summary["segment_std_ratios"] == study.segment_std_ratios(summary["per_L"])
 
 
 def test_analysis_without_dumps_keeps_what_the_committed_dumps_gave(tmp_path):

@@ -2,10 +2,11 @@
 summary.json (the statistics table), per-particle rest tables, and the figures.
 
 Per run: the δ reached, the mean and std of F/L over the window (only once the run has pushed
-through the whole window), the first-contact force against the later force, rest and
-reactivation of the tracked particles, and the ridge geometry of every snapshot. Per L: the
-mean over realisations of the per-run means and stds, their spread (std between
-realisations), and the ratio of the std at the shortest to that at the longest L.
+through the whole window) and over each 10 m segment of it pushed through so far, the
+first-contact force against the later force, rest and reactivation of the tracked particles,
+and the ridge geometry of every snapshot. Per L: the mean over realisations of the per-run
+means and stds, their spread (std between realisations), the same per segment, and the ratio
+of the std at the shortest to that at the longest L, over the window and per segment.
 """
 
 from __future__ import annotations
@@ -81,7 +82,23 @@ def run_summary(rundir: Path, window) -> dict:
     if entry["delta_reached"] >= window[1] - 1e-9:
         entry["mean_F_per_L"], entry["std_F_per_L"] = records.force_statistics(rec["delta"], rec["F_per_L"], window)
         entry["std_F_per_L_smoothed_0.2m"] = records.smoothed_std(rec["delta"], rec["F_per_L"], window)
+    entry["by_segment"] = segment_statistics(rec, window)
     return entry
+
+
+SEGMENT = 10.0    # m of push per segment of the window (a run part-way through it has its first ones)
+
+
+def segment_statistics(rec: dict, window, width: float = SEGMENT) -> list:
+    """Mean and std of F/L over each ``width`` m segment of the window that the record has pushed
+    through: statistics of a run still under way, and of how they move within a run."""
+    out = []
+    lo = window[0]
+    while lo + width <= window[1] + 1e-9 and rec["delta"][-1] >= lo + width - 1e-9:
+        mean, std = records.force_statistics(rec["delta"], rec["F_per_L"], (lo, lo + width))
+        out.append({"window": [lo, lo + width], "mean_F_per_L": mean, "std_F_per_L": std})
+        lo += width
+    return out
 
 
 REST_PERSIST = 5                      # snapshots a rest or a motion must last (the tables' value)
@@ -165,7 +182,34 @@ def per_length(entries) -> list:
                        spread_of_means=float(means.std(ddof=1)) if len(done) > 1 else None,
                        spread_of_stds=float(stds.std(ddof=1)) if len(done) > 1 else None,
                        std_F_per_L_smoothed_0_2m=float(smooth.mean()))
+        # per segment of the window, over the runs of this L that pushed through it
+        segments = {}
+        for e in entries:
+            if e["L"] == length:
+                for seg in e.get("by_segment", []):
+                    segments.setdefault(tuple(seg["window"]), []).append(seg)
+        row["by_segment"] = [{"window": list(w), "runs": len(segs),
+                              "mean_F_per_L": float(np.mean([s["mean_F_per_L"] for s in segs])),
+                              "std_F_per_L": float(np.mean([s["std_F_per_L"] for s in segs]))}
+                             for w, segs in sorted(segments.items())]
         out.append(row)
+    return out
+
+
+def segment_std_ratios(per_l) -> list:
+    """Per segment of the window pushed through at more than one L: the mean std of F/L at the
+    shortest L over that at the longest, over the runs that reached the segment's end."""
+    by_window = {}
+    for row in per_l:
+        for seg in row.get("by_segment", []):
+            by_window.setdefault(tuple(seg["window"]), {})[row["L"]] = seg
+    out = []
+    for w, at in sorted(by_window.items()):
+        if len(at) > 1:
+            short, long_ = min(at), max(at)
+            out.append({"window": list(w), "L_short": short, "L_long": long_,
+                        "runs": [at[short]["runs"], at[long_]["runs"]],
+                        "ratio": at[short]["std_F_per_L"] / at[long_]["std_F_per_L"]})
     return out
 
 
@@ -194,6 +238,7 @@ def analyse(root: Path, window=(30.0, 60.0), figures: Path | None = None) -> dic
     if len(by_l) > 1:
         short, long_ = min(by_l), max(by_l)
         summary["std_ratio_shortest_over_longest"] = by_l[short]["std_F_per_L"] / by_l[long_]["std_F_per_L"]
+    summary["segment_std_ratios"] = segment_std_ratios(summary["per_L"])
     plot_force_records(rundirs, entries, figures / "ridge_force_per_length.png")
     plot_failure_positions(rundirs, figures / "ridge_failure_positions.png")
     with_hist = [e for e in entries if "_hist" in e]
