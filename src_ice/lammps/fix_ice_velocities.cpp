@@ -104,7 +104,7 @@ void FixIceVelocities::pre_force(int /*vflag*/)
   if (step != update->laststep && !(output->restart_flag && step == output->next_restart)) return;
   double **v = atom->v, **omega = atom->omega;
   const bool spin = atom->omega_flag != 0;
-  const double stamp = static_cast<double>(update->ntimestep) + 1.0;
+  const double stamp = static_cast<double>(step) + 1.0;
   for (int i = 0; i < atom->nlocal; i++) {
     double *row = values[i];
     for (int k = 0; k < 3; k++) {

@@ -45,6 +45,14 @@ def _ebond(lmp):
     return lmp.get_thermo("ebond")
 
 
+def _continue_chain(lmp, restart, dim, steps=1000):
+    """The damped chain read back from ``restart`` and run ``steps`` more."""
+    lmp.commands_string(f"read_restart {restart}\ncomm_modify vel yes\n"
+                        f"fix integrate all nve/bpm/sphere{' disc' if dim == 2 else ''}\n"
+                        + ("fix plane all enforce2d\n" if dim == 2 else "")
+                        + "timestep 2e-5\n" + THERMO + f"run {steps}\n")
+
+
 # ---- continued runs and restarts ---------------------------------------------------------------
 
 @pytest.mark.parametrize("dim", [3, 2])
@@ -68,10 +76,7 @@ def test_continued_run_and_restart_equal_the_uninterrupted_run(make_lmp, tmp_pat
     first = make_lmp()
     first.commands_string(_damped_chain(dim) + f"run 1000\nwrite_restart {restart}\n")
     second = make_lmp()
-    second.commands_string(f"read_restart {restart}\ncomm_modify vel yes\n"
-                           f"fix integrate all nve/bpm/sphere{' disc' if dim == 2 else ''}\n"
-                           + ("fix plane all enforce2d\n" if dim == 2 else "")
-                           + "timestep 2e-5\n" + THERMO + "run 1000\n")
+    _continue_chain(second, restart, dim)
     res, e_res = _state(second), _ebond(second)
     print(f"dim={dim}: split run vs straight: {np.abs(got - ref).max():.3e}, ebond {e_got / e_ref - 1:.3e}; "
           f"restart vs straight: {np.abs(res - ref).max():.3e}, ebond {e_res / e_ref - 1:.3e}")
@@ -85,10 +90,7 @@ def test_continued_run_and_restart_equal_the_uninterrupted_run(make_lmp, tmp_pat
     periodic = make_lmp()
     periodic.commands_string(_damped_chain(dim) + f"restart 500 {tmp_path}/chain.*.restart\nrun 2000\n")
     third = make_lmp()
-    third.commands_string(f"read_restart {tmp_path}/chain.1000.restart\ncomm_modify vel yes\n"
-                          f"fix integrate all nve/bpm/sphere{' disc' if dim == 2 else ''}\n"
-                          + ("fix plane all enforce2d\n" if dim == 2 else "")
-                          + "timestep 2e-5\n" + THERMO + "run 1000\n")
+    _continue_chain(third, tmp_path / "chain.1000.restart", dim)
     assert np.array_equal(_state(third), ref)
     assert _ebond(third) == e_ref
 
