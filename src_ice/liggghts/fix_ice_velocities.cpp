@@ -11,6 +11,7 @@
 #include "domain.h"
 #include "memory.h"
 #include "modify.h"
+#include "output.h"
 #include "update.h"
 
 #include <string>
@@ -100,13 +101,18 @@ bool FixIceVelocities::setup_velocities(double **&v, double **&omega) const
   return true;
 }
 
-// every step, just before the forces are evaluated: the velocities they will see
+// just before the forces are evaluated: the velocities they will see, at the steps whose
+// evaluation a later setup can repeat (the run's last step, a step that writes a restart file,
+// on schedule or on a signal: Output::restart_requested); a run stopped before its last step
+// continues from the current velocities
 void FixIceVelocities::pre_force(int /*vflag*/)
 {
   prepared = false;
+  const bigint step = update->ntimestep;
+  if (step != update->laststep && !output->restart_requested(step)) return;
   double **v = atom->v, **omega = atom->omega;
   const bool spin = atom->omega_flag != 0;
-  const double stamp = static_cast<double>(update->ntimestep) + 1.0;
+  const double stamp = static_cast<double>(step) + 1.0;
   for (int i = 0; i < atom->nlocal; i++) {
     double *row = values[i];
     for (int k = 0; k < 3; k++) {

@@ -6,7 +6,9 @@
    forces of step n with v(n-1/2), but a run ends (and a restart file is
    written) with v(n); the setup of the next run must see v(n-1/2) again
    for a velocity-dependent force, or the continued run departs from the
-   uninterrupted one. Per atom: v and omega at the last evaluation, that
+   uninterrupted one. Saved before the evaluation of a run's last step and
+   of every step that writes a restart file, the only evaluations a setup
+   repeats. Per atom: v and omega at the last such evaluation, that
    step + 1 (0 = never), and v, omega and the time step at the end of that
    run or when the restart file was written.
 ------------------------------------------------------------------------- */

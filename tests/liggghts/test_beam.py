@@ -121,7 +121,8 @@ def test_swinging_cantilever_matches_lammps_to_round_off(tmp_path, dim, nprocs):
 def test_restart_continues_the_swing_on_two_ranks(tmp_path):
     """2000 steps, write_restart, read_restart (bond style and coefficients, the bonds' reference
     state, the orientations and the dashpots' velocities from the file), 2000 more: the same
-    trajectory as 4000 uninterrupted steps, on 2 ranks."""
+    trajectory as 4000 uninterrupted steps, on 2 ranks; and so does a restart file that
+    `restart 1000` wrote at step 2000 of a run of 4000."""
     whole = run(None, tmp_path / "whole", nprocs=2, text=chain("liggghts", tmp_path / "whole", 9, SWING))
     split = tmp_path / "split"
     first = SWING.replace("run 4000", "run 2000\nwrite_restart chain.restart")
@@ -134,6 +135,19 @@ def test_restart_continues_the_swing_on_two_ranks(tmp_path):
     assert min(b) == 2000 and max(b) == 4000
     diff = relative_difference(a, b, COLUMNS)
     print(f"restart split vs uninterrupted: largest relative difference {diff:.1e}")
+    assert diff < 1e-12
+
+    # a restart file written during a run (every 1000 steps of run 4000, so step 2000 is not the
+    # run's last): the dashpots' velocities must have been saved at that step too
+    periodic = tmp_path / "periodic"
+    run(None, periodic, nprocs=2,
+        text=chain("liggghts", periodic, 9, SWING.replace("run 4000", "restart 1000 chain.*.restart\nrun 4000")))
+    run(None, periodic, nprocs=2, text=chain("liggghts", periodic, 9, SWING.replace("run 4000", "run 2000"),
+                                             restart="chain.2000.restart"))
+    c = read_dump(periodic / "chain.dump")
+    assert min(c) == 2000 and max(c) == 4000
+    diff = relative_difference(a, c, COLUMNS)
+    print(f"mid-run restart vs uninterrupted: largest relative difference {diff:.1e}")
     assert diff < 1e-12
 
 
