@@ -67,13 +67,14 @@ def test_smoothed_std_keeps_slow_fluctuation_and_drops_fast():
         records.smoothed_std(delta, slow, (40.0, 50.0))
 
 
-def write_run(root, name, delta, force, broken, zmin):
-    """A run directory with only its force record (and a run.json) for the analysis."""
+def write_run(root, name, delta, force, broken, zmin, length=10.0):
+    """A run directory with only its force record (and a run.json of its ridge length) for the
+    analysis."""
     d = Path(root) / name
     d.mkdir(parents=True)
     rows = [f"{k} {x} {f} 0 {b} 0 0 0 0 {z}" for k, (x, f, b, z) in enumerate(zip(delta, force, broken, zmin))]
     (d / "ridge_force.txt").write_text("\n".join(["# " + " ".join(records.COLUMNS)] + rows) + "\n")
-    (d / "run.json").write_text("{}")
+    (d / "run.json").write_text(json.dumps({"L": length}))
 
 
 def test_first_loading_counts_only_up_to_the_given_push(tmp_path):
@@ -696,6 +697,36 @@ def test_thickness_series_fits_the_power_law_of_known_means(tmp_path):
     assert not any("energy_per_metre_J_per_m" in r for r in series["thicknesses"])   # no energy records
     assert "energy_exponents" not in series
     assert series["deepest_ice_exponent"] == pytest.approx(0.0, abs=1e-9)            # all at -1 m
+    assert series["L"] == 10.0
+
+    # a run at another ridge length in the series is refused, naming it
+    write_run(tmp_path / "h1.5", "L30_r1", delta, 2000.0 * 1.5 ** 1.5 + 0.0 * delta, np.zeros_like(delta),
+              -np.ones_like(delta), length=30.0)
+    runs[1.5] = sorted((tmp_path / "h1.5").iterdir())
+    with pytest.raises(ValueError, match=r"one ridge length.*L30_r1: L = 30\.0"):
+        study.thickness_series(runs, (10.0, 20.0))
+
+
+def test_thickness_command_takes_the_runs_at_its_ridge_length(tmp_path):
+    """`python -m icedem.ridge thickness` reads only the runs at --length from each directory
+    (the study's runs/ holds L = 10 and 30 m side by side): an L = 30 m run at 10 times the force
+    beside the L = 10 m one leaves the series unchanged, and a directory with none at that L is
+    a usage error."""
+    from icedem.ridge.__main__ import main
+
+    delta = np.linspace(0.0, 20.0, 201)
+    for h in (0.5, 1.5):
+        write_run(tmp_path / f"h{h}", "L10_r1", delta, 2000.0 * h ** 1.5 + 0.0 * delta, np.zeros_like(delta),
+                  -np.ones_like(delta))
+    write_run(tmp_path / "h1.5", "L30_r1", delta, 20000.0 + 0.0 * delta, np.zeros_like(delta),
+              -np.ones_like(delta), length=30.0)
+    out = tmp_path / "series.json"
+    assert main(["thickness", f"0.5={tmp_path / 'h0.5'}", f"1.5={tmp_path / 'h1.5'}", "--out", str(out)]) == 0
+    series = json.loads(out.read_text())
+    assert [row["runs"] for row in series["thicknesses"]] == [["L10_r1"], ["L10_r1"]]
+    assert series["exponent"] == pytest.approx(1.5, abs=1e-9) and series["L"] == 10.0
+    with pytest.raises(SystemExit):
+        main(["thickness", f"0.5={tmp_path / 'h0.5'}", "--length", "30", "--out", str(out)])
 
 
 def test_committed_time_step_check_is_that_of_the_committed_records():

@@ -138,7 +138,10 @@ def main(argv=None) -> int:
                     help="where the table goes (JSON; default results/timestep_check.json)")
     th = sub.add_parser("thickness", help="the mean ridging force against the ice thickness")
     th.add_argument("runs", nargs="+", metavar="H=DIR",
-                    help="a thickness (m) and a directory of its runs (every */run.json under it)")
+                    help="a thickness (m) and a directory of its runs (every */run.json under it "
+                         "at the ridge length --length)")
+    th.add_argument("--length", type=float, default=10.0,
+                    help="ridge length L of the series' runs (m; default 10, the study's series)")
     th.add_argument("--window", type=float, nargs=2, default=(10.0, 20.0), metavar=("LO", "HI"),
                     help="window of ice pushed (m; default 10 20, the series' delta = 20 m)")
     th.add_argument("--out", type=Path, default=RESULTS / "thickness" / "thickness_series.json",
@@ -233,9 +236,10 @@ def main(argv=None) -> int:
         from icedem.ridge import study as study_analysis
         by_h = {}
         for h, root in _key_dir_pairs(parser, args.runs, "thickness runs are given as H=DIR"):
-            found = sorted(p.parent for p in root.glob("*/run.json"))
+            found = sorted(p.parent for p in root.glob("*/run.json")
+                           if json.loads(p.read_text()).get("L") == args.length)
             if not found:
-                parser.error(f"no runs (*/run.json) under {root}")
+                parser.error(f"no runs at L = {args.length:g} m (*/run.json) under {root}")
             by_h.setdefault(float(h), []).extend(found)
         args.out.parent.mkdir(parents=True, exist_ok=True)
         table = study_analysis.thickness_series(by_h, tuple(args.window), relative_to=args.out.parent)

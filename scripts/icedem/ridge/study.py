@@ -739,7 +739,12 @@ def thickness_series(runs_by_h: dict, window, relative_to: Path | None = None) -
     law would hold constant. Per h, the runs with an energy record also give the mean of their
     budgets per metre of ridge over their whole push (records.energy_budget) and its worst
     closure. With ``relative_to`` each row also gives its run directories relative to it, so
-    that the table can be recomputed from where it is committed."""
+    that the table can be recomputed from where it is committed. All runs must be at one ridge
+    length (their run.json's L), which the table states."""
+    lengths = {str(d): _meta(Path(d)).get("L") for dirs in runs_by_h.values() for d in dirs}
+    if None in lengths.values() or len(set(lengths.values())) != 1:
+        raise ValueError("a thickness series needs runs at one ridge length L (run.json), got "
+                         + ", ".join(f"{d}: L = {length}" for d, length in sorted(lengths.items())))
     rows = []
     for h in sorted(runs_by_h):
         stats = [window_statistics(Path(d), window) for d in runs_by_h[h]]
@@ -755,7 +760,7 @@ def thickness_series(runs_by_h: dict, window, relative_to: Path | None = None) -
         if relative_to is not None:
             row["dirs"] = [os.path.relpath(Path(d).resolve(), Path(relative_to).resolve()) for d in runs_by_h[h]]
         rows.append(row)
-    out = {"window": list(window), "thicknesses": rows}
+    out = {"window": list(window), "L": float(next(iter(lengths.values()))), "thicknesses": rows}
     if len(rows) > 1:
         h = np.array([r["h"] for r in rows])
         force = np.array([r["mean_F_per_L"] for r in rows])
