@@ -196,6 +196,13 @@ def per_length(entries) -> list:
     return out
 
 
+def _shortest_over_longest(at: dict) -> tuple:
+    """The shortest and the longest L of ``at`` (L to statistics) and the std of F/L at the
+    shortest over that at the longest."""
+    short, long_ = min(at), max(at)
+    return short, long_, at[short]["std_F_per_L"] / at[long_]["std_F_per_L"]
+
+
 def segment_std_ratios(per_l) -> list:
     """Per segment of the window pushed through at more than one L: the mean std of F/L at the
     shortest L over that at the longest, over the runs that reached the segment's end."""
@@ -206,10 +213,9 @@ def segment_std_ratios(per_l) -> list:
     out = []
     for w, at in sorted(by_window.items()):
         if len(at) > 1:
-            short, long_ = min(at), max(at)
+            short, long_, ratio = _shortest_over_longest(at)
             out.append({"window": list(w), "L_short": short, "L_long": long_,
-                        "runs": [at[short]["runs"], at[long_]["runs"]],
-                        "ratio": at[short]["std_F_per_L"] / at[long_]["std_F_per_L"]})
+                        "runs": [at[short]["runs"], at[long_]["runs"]], "ratio": ratio})
     return out
 
 
@@ -236,8 +242,7 @@ def analyse(root: Path, window=(30.0, 60.0), figures: Path | None = None) -> dic
     summary = {"window": list(window), "runs": entries, "per_L": per_length(entries)}
     by_l = {row["L"]: row for row in summary["per_L"] if "std_F_per_L" in row}
     if len(by_l) > 1:
-        short, long_ = min(by_l), max(by_l)
-        summary["std_ratio_shortest_over_longest"] = by_l[short]["std_F_per_L"] / by_l[long_]["std_F_per_L"]
+        summary["std_ratio_shortest_over_longest"] = _shortest_over_longest(by_l)[2]
     summary["segment_std_ratios"] = segment_std_ratios(summary["per_L"])
     plot_force_records(rundirs, entries, figures / "ridge_force_per_length.png")
     plot_failure_positions(rundirs, figures / "ridge_failure_positions.png")
