@@ -441,7 +441,8 @@ def test_rubble_is_what_broke_or_left_the_level_sheet():
 def test_pile_geometry_and_potential_energy():
     """A pile across a 10 m ridge: level ice (columns at the floating height) from x = -10 to 0,
     and a block of rubble at x = 0-4 m reaching 1.5 m up (top) and 4 m down (bottom). Known sail
-    height, keel depth and width, cross-sections, packing porosity and ice volume fraction; the potential energy equals the
+    height, keel depth and width, cross-sections, reach along x, packing porosity and ice volume
+    fraction; the potential energy equals the
     integral of the net vertical force (weight minus column buoyancy) from floating."""
     h, rho_i, rho_w, a, L = 0.95, 920.0, 1010.0, 0.95, 10.0
     r = 0.4
@@ -460,6 +461,7 @@ def test_pile_geometry_and_potential_energy():
     assert geo["keel_width"] == pytest.approx(4.0)
     assert geo["sail_area"] == pytest.approx(4.0 * (1.5 - top_level))
     assert geo["keel_area"] == pytest.approx(4.0 * (bottom_level + 4.0))
+    assert geo["reach_x"] == pytest.approx(3.2 + r)                       # the block's last column
     n_block = len(block)
     envelope = 4.0 * 5.5 * L
     assert geo["ice_volume_fraction"] == pytest.approx(n_block * m / rho_i / envelope)
@@ -602,7 +604,8 @@ def test_failure_coverage_of_known_breaks(tmp_path):
     """A ridge of 12 rows (a = 1 m, L = 12 sqrt(3)/2 m) pushed 20 m. In δ = 0-10 m: one bin of
     push with a break in every row (a failure across the ridge), one with 6 breaks in one row,
     one with 4 breaks (too few to count); none in δ = 10-20 m. Coverage: the mean of 1 and 1/12,
-    half of the failures across; the second segment has no failure."""
+    half of the failures across; the second segment has no failure. With a bin of the whole
+    segment the three groups are one failure across the ridge."""
     from icedem.ridge import study
 
     d = tmp_path / "L10_r1"
@@ -631,6 +634,9 @@ def test_failure_coverage_of_known_breaks(tmp_path):
     assert first["mean_coverage"] == pytest.approx((1 + 1 / 12) / 2, rel=1e-12)
     assert first["fraction_across"] == pytest.approx(0.5)
     assert second == {"delta": [10.0, 20.0], "failures": 0, "mean_coverage": None, "fraction_across": None}
+    # one bin of the whole segment: the three groups are one failure across every row
+    whole, _ = study.failure_coverage(d, bin_m=10.0)
+    assert whole == {"delta": [0.0, 10.0], "failures": 1, "mean_coverage": 1.0, "fraction_across": 1.0}
 
 
 def test_first_failure_before_any_contact_or_break_is_empty(tmp_path):

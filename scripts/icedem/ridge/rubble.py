@@ -196,6 +196,7 @@ def geometry(positions, radius, mass, length, h, rho_i, rho_w, bin_width):
     than h/2, the keel where the bottom is below the level bottom by more than h/2. Returns the
     sail height (highest top), keel depth (deepest bottom), keel width (x extent of keel bins),
     sail and keel cross-sections (m²: the area above the level top and below the level bottom),
+    how far the ice reaches along x (the largest x + r; the deck's rigid floe starts at x = 0),
     and two measures of how densely the ridge bins hold ice. The packing porosity is
     1 - (volume of the particles' spheres) / (envelope volume). The ice volume fraction is the ice
     the particles carry, m/rho_i each (a plate cell a² √3/2 × h of the sheet), over the envelope.
@@ -227,6 +228,7 @@ def geometry(positions, radius, mass, length, h, rho_i, rho_w, bin_width):
         "keel_width": float(keel.sum() * bin_width),
         "sail_area": float(((top - top_level)[sail]).sum() * bin_width),
         "keel_area": float(((bottom_level - bottom)[keel]).sum() * bin_width),
+        "reach_x": float((x + radius).max()),
         "packing_porosity": float(1.0 - sphere_volume[ridge].sum() / envelope[ridge].sum()) if ridge.any() else float("nan"),
         "ice_volume_fraction": float(ice_volume[ridge].sum() / envelope[ridge].sum()) if ridge.any() else float("nan"),
         "profile": {"x": (0.5 * (edges[1:] + edges[:-1]))[filled].tolist(),

@@ -446,9 +446,9 @@ COVERAGE_MIN_BREAKS = 5   # breaks a bin needs to count as a failure
 COVERAGE_SEGMENT = 10.0   # m of push over which the coverage is reported
 
 
-def failure_coverage(rundir: Path) -> list:
+def failure_coverage(rundir: Path, bin_m: float = COVERAGE_BIN) -> list:
     """How much of the ridge length the sheet's failures span, per ``COVERAGE_SEGMENT`` m of
-    push the run has completed: its breaks grouped in bins of ``COVERAGE_BIN`` m of push; in each
+    push the run has completed: its breaks grouped in bins of ``bin_m`` m of push; in each
     bin with at least ``COVERAGE_MIN_BREAKS`` breaks, the fraction of the sheet's rows (y cells
     of the row spacing a sqrt(3)/2 across the ridge length) holding a break. Per segment: the
     bins counted, their mean coverage and the fraction of them covering 0.8 of the length or
@@ -462,8 +462,8 @@ def failure_coverage(rundir: Path) -> list:
     out = []
     for lo in np.arange(0.0, reached - COVERAGE_SEGMENT + 1e-9, COVERAGE_SEGMENT):
         cover = []
-        for b0 in np.arange(lo, lo + COVERAGE_SEGMENT - 1e-9, COVERAGE_BIN):
-            y = rows[(pushed >= b0) & (pushed < b0 + COVERAGE_BIN), 5]
+        for b0 in np.arange(lo, lo + COVERAGE_SEGMENT - 1e-9, bin_m):
+            y = rows[(pushed >= b0) & (pushed < b0 + bin_m), 5]
             if len(y) >= COVERAGE_MIN_BREAKS:
                 cover.append(min(1.0, len(np.unique(np.floor(y / dy))) / n_rows))
         out.append({"delta": [float(lo), float(lo + COVERAGE_SEGMENT)], "failures": len(cover),
