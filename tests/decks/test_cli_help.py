@@ -12,7 +12,7 @@ DRIVERS = ["sweep", "floe_scale", "ridge", "drop_drift", "bench", "lattice", "en
            "analysis.record", "accuracy", "docs_rst"]
 
 # a unit in parentheses: SI units, "-" for dimensionless, or what a count counts
-UNIT = re.compile(r"\((?:[^()]*?[ ,;])?(m|s|m/s|Pa|N|N/m|N m\^-5/2|J|kg/m\^3|-|steps?|ranks?|"
+UNIT = re.compile(r"\((?:[^()]*?[ ,;])?(m|s|min|m/s|Pa|N|N/m|N m\^-5/2|J|kg/m\^3|-|steps?|ranks?|"
                   r"runs?|particles?|spacings?|frames?|bands?|members?|seeds?|repeats?|count|x)"
                   r"[,;)]")
 

@@ -118,6 +118,34 @@ def test_resumed_run_matches_the_uninterrupted_one(tiny_runs, tmp_path):
     assert np.array_equal(full["broken"][before | after], resumed["broken"][before | after])
 
 
+def test_time_limit_stops_at_a_checkpoint_and_the_run_continues(tiny_runs, tmp_path):
+    """A sitting with a wall-time limit shorter than its first chunk stops cleanly at its first
+    checkpoint (the feed at δ = 1.904 m), says so in its log and exits 0; the next call
+    continues from that chunk restart file to δ = 3.2 m. The record is the uninterrupted run's
+    exactly up to the checkpoint and within 1e-9 of the largest force for the next 0.3 m, with
+    the same broken bonds (the round-off of a restart, as above)."""
+    _, serial, _ = tiny_runs
+    rundir = tmp_path / "limited"
+    ridge.run_one(rundir, TINY_L, "tiny", time_limit_min=1e-3)
+    first = ridge.read_force(rundir)
+    checkpoint = first["delta"][-1]
+    assert checkpoint == pytest.approx(1.904)
+    assert "ridge_3d: time limit: stopped at the checkpoint" in (rundir / "log.1.lammps").read_text()
+    ridge.run_one(rundir, TINY_L, "tiny")
+    meta = json.loads((rundir / "run.json").read_text())
+    assert [s["returncode"] for s in meta["sittings"]] == [0, 0]
+    assert [s["resumed_from"] for s in meta["sittings"]] == [None, "ridge.restart.chunk"]
+    assert meta["sittings"][0]["time_limit_min"] == 1e-3 and "time_limit" not in meta["variables"]
+    full, resumed = ridge.read_force(serial), ridge.read_force(rundir)
+    assert np.array_equal(full["step"], resumed["step"])
+    before = full["delta"] <= checkpoint + 1e-9
+    assert np.array_equal(full["F_per_L"][before], resumed["F_per_L"][before])
+    after = ~before & (full["delta"] <= checkpoint + 0.3)
+    scale = np.abs(full["F_per_L"]).max()
+    assert np.max(np.abs(full["F_per_L"][after] - resumed["F_per_L"][after])) <= 1e-9 * scale
+    assert np.array_equal(full["broken"][before | after], resumed["broken"][before | after])
+
+
 def test_rows_are_fed_in_and_bonded(tiny_runs):
     """With 8 of 14 m simulated, rows are fed in every 2a = 1.9 m pushed: after 3.2 m one feed
     (the log says so), each new particle bonded into the sheet."""

@@ -12,7 +12,9 @@
     python -m icedem.ridge repose --mu-r 0 0.1 0.3      # slope angles of the rubble (in.repose)
 
 ``study`` runs one process at a time, each realisation to its δ, and is safe to stop: called
-again it continues every run from its newest restart file. ``--only R`` runs realisation R
+again it continues every run from its newest restart file. With ``--time-limit MIN`` it ends
+by itself before MIN minutes, at the last checkpoint of the run under way (a cluster job's
+wall time). ``--only R`` runs realisation R
 alone, so that two commands can share two cores.
 """
 
@@ -37,6 +39,7 @@ def _study(args) -> int:
         params = runs.DeckParams.for_thickness(args.thickness)
         extra = {"edge_amp": args.thickness, "edge_corr": 3.0 * args.thickness}
     extra.update(dict(args.set))
+    deadline = time.time() + 60.0 * args.time_limit if args.time_limit else None
     for length in args.lengths:
         count = args.realisations or runs.REALISATIONS.get(length, 2)
         for r in ([args.only] if args.only else range(1, count + 1)):
@@ -45,14 +48,25 @@ def _study(args) -> int:
             if runs.pushed_to(rundir, target):
                 print(f"ridge_3d: {rundir.name} already at delta = {target:g} m", flush=True)
                 continue
+            left_min = (deadline - time.time()) / 60.0 if deadline else 0.0
+            if deadline and left_min < 1.0:
+                print(f"ridge_3d: time limit reached; {rundir.name} and the runs after it not started "
+                      "(the same command continues)", flush=True)
+                return 0
             cp = runs.resume_point(rundir)
             print(f"ridge_3d: {rundir.name}: L = {length:g} m, realisation {r} (seed {runs.seed_of(r)}), "
                   f"size {args.size}, {'resuming from ' + cp.name if cp else 'fresh'}; progress: "
                   f"tail -f {rundir}/log.*.lammps", flush=True)
             started = time.time()
-            runs.run_one(rundir, length, args.size, r, args.np, params=params, extra=extra, nice=args.nice)
-            print(f"ridge_3d: {rundir.name} done in {time.time() - started:.0f} s, delta = "
-                  f"{runs.delta_reached(rundir):g} m", flush=True)
+            runs.run_one(rundir, length, args.size, r, args.np, params=params, extra=extra, nice=args.nice,
+                         time_limit_min=left_min)
+            took = f"in {time.time() - started:.0f} s, delta = {runs.delta_reached(rundir):g} m"
+            stop = float(dict(args.set).get("delta_stop", 0.0))
+            if deadline and not runs.pushed_to(rundir, stop if 0.0 < stop < target else target):
+                print(f"ridge_3d: {rundir.name} stopped at its last checkpoint before the time limit {took}; "
+                      "the same command continues it", flush=True)
+                return 0
+            print(f"ridge_3d: {rundir.name} done {took}", flush=True)
     return 0
 
 
@@ -109,6 +123,9 @@ def main(argv=None) -> int:
     study.add_argument("--thickness", type=float, default=0.0, metavar="H",
                        help="ice thickness (m; default the deck's 0.95): the spacing a = H, the "
                             "step dt and the edge profile scaled with it, W from the plate's D")
+    study.add_argument("--time-limit", type=float, default=0.0, metavar="MIN",
+                       help="wall-time limit of this command (min; default none): each run stops at "
+                            "its last checkpoint before it, and the same command continues")
     study.add_argument("--set", nargs=2, action="append", default=[], metavar=("VAR", "VALUE"),
                        help="override a deck variable, e.g. --set mu_r 0.2")
     st = sub.add_parser("status", help="where each run stands (delta reached, wall time, ETA)")
@@ -166,6 +183,8 @@ def main(argv=None) -> int:
     rp.add_argument("--out", type=Path, default=RESULTS / "repose",
                     help="directory of the runs, repose.json and the figure (default results/repose)")
     args = parser.parse_args(argv)
+    if args.command == "study" and args.time_limit < 0:
+        parser.error(f"--time-limit (min) must be positive, or 0 for none, got {args.time_limit:g}")
     if args.command == "variants":
         import json
 

@@ -189,11 +189,13 @@ def variables_for(length: float, size: str, realisation: int = 1, params: DeckPa
 
 def run_one(rundir: Path, length: float, size: str, realisation: int = 1, nprocs: int = 1,
             params: DeckParams | None = None, extra: dict | None = None, nice: int = 0,
-            fresh: bool = False) -> Path:
+            fresh: bool = False, time_limit_min: float = 0.0) -> Path:
     """Run (or continue) one realisation into ``rundir``; returns that directory.
 
     A directory with a restart file continues from it (``resume 1``) unless ``fresh``; the
     variables must then be those of its first sitting (checked against run.json).
+    ``time_limit_min`` > 0: the sitting stops at its last checkpoint before that wall time
+    (the deck's ``time_limit``), from which the next call continues.
     """
     rundir = Path(rundir)
     rundir.mkdir(parents=True, exist_ok=True)
@@ -221,11 +223,14 @@ def run_one(rundir: Path, length: float, size: str, realisation: int = 1, nprocs
     meta["variables"]["delta"] = variables["delta"]
     entry = {"log": log, "wall_s": None, "returncode": None,
              "resumed_from": variables.get("restart_file"), "started": time.time()}
+    if time_limit_min:
+        entry["time_limit_min"] = time_limit_min
     meta["sittings"].append(entry)
     # written before the sitting too: a sitting that is killed leaves a run that resumes from
     # its chunk restart file (its wall time then stays unknown: null)
     meta_file.write_text(json.dumps(meta, indent=1))
-    result = deck.run(rundir / DECK.name, rundir, variables, nprocs, check=False, log=log, nice=nice)
+    result = deck.run(rundir / DECK.name, rundir, dict(variables, time_limit=time_limit_min), nprocs,
+                      check=False, log=log, nice=nice)
     entry.update(wall_s=result.wall_s, returncode=result.returncode, delta_reached=delta_reached(rundir))
     meta_file.write_text(json.dumps(meta, indent=1))
     if result.failed:
