@@ -476,6 +476,40 @@ def test_pile_geometry_and_potential_energy():
     assert rubble.column_potential(z_float, m, h, rho_i, rho_w) == pytest.approx(0.0, abs=1e-9)
 
 
+def test_pile_geometry_in_slices_of_the_ridge_length():
+    """A 10 m ridge whose rubble block reaches 1.5 m up over y < 5 m and 0.8 m over y > 5 m: the
+    whole length's sail is the higher one, two 5 m slices average the two (1.15 m), each slice
+    is the geometry of its own half, and a periodic ridge's unwrapped y (some particles one
+    length on) gives the same slices. One slice is the whole length's geometry."""
+    h, rho_i, rho_w, a, L, r = 0.95, 920.0, 1010.0, 0.95, 10.0, 0.4
+    m = rho_i * h * a * a
+    z_float = h * (0.5 - rho_i / rho_w)
+    ys = np.arange(0.25, L, 0.5)
+    level = [(x, y, z_float) for x in np.arange(-10.0, 0.0, a) for y in ys]
+    block = [(x, y, z) for x in np.arange(0.2, 4.0, 1.0) for y in ys
+             for z in np.arange(-4.0 + r, (1.5 if y < 5 else 0.8) - r + 1e-9, 0.5)]
+    pos = np.array(level + block)
+    radius, mass = np.full(len(pos), r), np.full(len(pos), m)
+    args = (h, rho_i, rho_w)
+    whole = rubble.geometry(pos, radius, mass, L, *args, bin_width=1.0)
+    sliced = rubble.geometry_in_slices(pos, radius, mass, L, *args, bin_width=1.0, slice_length=5.0)
+    halves = [rubble.geometry(pos[sel], radius[sel], mass[sel], L / 2, *args, bin_width=1.0)
+              for sel in (pos[:, 1] < 5.0, pos[:, 1] >= 5.0)]
+    top = max(np.arange(-4.0 + r, 0.8 - r + 1e-9, 0.5)) + r                # the lower half's top
+    assert whole["sail_height"] == pytest.approx(max(np.arange(-4.0 + r, 1.5 - r + 1e-9, 0.5)) + r)
+    assert sliced["slices"] == 2
+    assert sliced["sail_height"] == pytest.approx(0.5 * (whole["sail_height"] + top))
+    for key in ("keel_area", "sail_area", "ice_volume_fraction", "packing_porosity", "reach_x"):
+        assert sliced[key] == pytest.approx(0.5 * (halves[0][key] + halves[1][key]), rel=1e-12)
+    assert sliced["sail_area"] < whole["sail_area"]                        # the extremes over all of L
+    wrapped = pos.copy()
+    wrapped[::3, 1] += L
+    again = rubble.geometry_in_slices(wrapped, radius, mass, L, *args, bin_width=1.0, slice_length=5.0)
+    assert again == pytest.approx(sliced, rel=1e-12)
+    one = rubble.geometry_in_slices(pos, radius, mass, L, *args, bin_width=1.0, slice_length=10.0)
+    assert one == pytest.approx({"slices": 1, **{k: v for k, v in whole.items() if k != "profile"}}, rel=1e-12)
+
+
 def test_committed_statistics_are_those_of_the_committed_records():
     """results/summary.json against the committed force records: per-run mean and std of F/L
     over the stated window, the per-L spread, and the δ each run reached."""

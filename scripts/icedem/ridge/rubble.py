@@ -236,6 +236,29 @@ def geometry(positions, radius, mass, length, h, rho_i, rho_w, bin_width):
     }
 
 
+def geometry_in_slices(positions, radius, mass, length, h, rho_i, rho_w, bin_width, slice_length):
+    """The ridge geometry (:func:`geometry`) of slices of the ridge along y, round(length /
+    slice_length) of them (at least one), averaged over the slices that hold ice (a value
+    undefined in a slice, a porosity without a ridge, is left out of its mean), with their
+    count ("slices"). Over the whole length the sail and keel are the extremes over all of it
+    and the cross-sections lie between the extreme top and bottom at each x, so for a ridge that
+    varies along y they grow with L; ridges of different L compare on slices of one length.
+    A periodic ridge's unwrapped y is taken modulo the length."""
+    n = max(1, int(round(length / slice_length)))
+    which = np.minimum((np.mod(positions[:, 1], length) / (length / n)).astype(int), n - 1)
+    parts = []
+    for k in range(n):
+        sel = which == k
+        if sel.any():
+            part = geometry(positions[sel], radius[sel], mass[sel], length / n, h, rho_i, rho_w, bin_width)
+            part.pop("profile")
+            parts.append(part)
+    out = {"slices": len(parts)}
+    for key in parts[0]:
+        values = np.array([p[key] for p in parts])
+        out[key] = float(values[np.isfinite(values)].mean()) if np.isfinite(values).any() else float("nan")
+    return out
+
 
 def lip_distance(positions, h, rho_i, rho_w):
     """Distance of each centre from the rigid floe's lip (x = 0, its top), in the x-z plane (m)."""

@@ -134,10 +134,16 @@ def rest_summary(rundir: Path, out: Path) -> dict | None:
     return rest
 
 
+#: the slice of ridge length (m) over which the geometry is also taken, the study's shortest L
+GEOMETRY_SLICE = 10.0
+
+
 def geometry_series(rundir: Path, near_delta: float | None = None) -> list:
     """Ridge geometry of every snapshot ridge_geo.<step>.lammpstrj, over all the ice (the keel
-    reaches 17 m in front of the rigid floe by δ = 60 m at L = 10 m); with ``near_delta``, of
-    the one snapshot nearest that δ."""
+    reaches 17 m in front of the rigid floe by δ = 60 m at L = 10 m), over the whole ridge
+    length and (keys ``sliced_*``, with the count ``slices``) as the mean over slices of about
+    ``GEOMETRY_SLICE`` m of it (rubble.geometry_in_slices); with ``near_delta``, of the one
+    snapshot nearest that δ."""
     from icedem.analysis.readers import universe
 
     files = sorted(rundir.glob("ridge_geo.*.lammpstrj"), key=rubble.dump_step)
@@ -153,9 +159,12 @@ def geometry_series(rundir: Path, near_delta: float | None = None) -> list:
             warnings.simplefilter("ignore")
             u = universe(path, timestep=dt)
         ts = u.trajectory[0]
-        geo = rubble.geometry(ts.positions.astype(float), ts.data["radius"], ts.data["mass"],
-                              _length(rundir), h, rho_i, rho_w, a)
+        args = (ts.positions.astype(float), ts.data["radius"], ts.data["mass"], _length(rundir), h, rho_i, rho_w, a)
+        geo = rubble.geometry(*args)
         geo.pop("profile")
+        sliced = rubble.geometry_in_slices(*args, slice_length=GEOMETRY_SLICE)
+        geo["slices"] = sliced.pop("slices")
+        geo.update({f"sliced_{k}": v for k, v in sliced.items()})
         geo["delta"] = v * ts.time
         out.append(geo)
     return out
