@@ -43,12 +43,15 @@ class Result:
     stdout: str
     stderr: str
     wall_s: float
+    stopped: bool = False     # ended by the caller's ``stop`` (terminated), not by the deck
 
     @property
     def failed(self) -> bool:
         # a LAMMPS error starts its line ("ERROR: ..." or "ERROR on proc N: ..."); decks may
         # echo the word inside their own checks
-        return self.returncode != 0 or re.search(r"^ERROR", self.log, flags=re.M) is not None
+        if re.search(r"^ERROR", self.log, flags=re.M):
+            return True
+        return self.returncode != 0 and not self.stopped
 
 
 def path(deck) -> Path:
@@ -110,7 +113,7 @@ def _own_mpi_session_dir(run_env: dict):
 def run(deck, workdir, variables: dict | None = None, nprocs: int = 1, *, text: str | None = None,
         timeout: float | None = None, log: str = "log.lammps", check: bool = True, nice: int = 0,
         wrapper: list | None = None, args: list | None = None, cite: str | None = None,
-        env: dict | None = None) -> Result:
+        env: dict | None = None, stop=None, poll_s: float = 5.0) -> Result:
     """Run a deck in ``workdir`` (created) with ``-var`` settings on ``nprocs`` ranks.
 
     ``deck`` is a deck name or an input file; with ``text`` the input is that text instead,
@@ -120,6 +123,8 @@ def run(deck, workdir, variables: dict | None = None, nprocs: int = 1, *, text: 
     ``cite``: write the papers of the styles used to this file (LAMMPS's -cite); default none.
     ``env``: the environment of the run (default this process's; e.g. one that selects the
     cluster build through ICEDEM_LMP and ICEDEM_MPIRUN, docs/install.md).
+    ``stop``: a function called every ``poll_s`` seconds while the run goes on; when it returns
+    True the run is terminated (SIGTERM) and the result says ``stopped``.
     """
     workdir = Path(workdir)
     workdir.mkdir(parents=True, exist_ok=True)
@@ -138,16 +143,33 @@ def run(deck, workdir, variables: dict | None = None, nprocs: int = 1, *, text: 
         cmd = ["nice", "-n", str(nice)] + cmd
     session = _own_mpi_session_dir(run_env)
     start = time.perf_counter()
+    stopped = False
     try:
-        proc = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, timeout=timeout,
-                              env=run_env)
+        if stop is None:
+            proc = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, timeout=timeout,
+                                  env=run_env)
+            stdout, stderr = proc.stdout, proc.stderr
+        else:
+            proc = subprocess.Popen(cmd, cwd=workdir, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                                    text=True, env=run_env)
+            while True:
+                try:
+                    stdout, stderr = proc.communicate(timeout=poll_s)   # retrying loses no output
+                    break
+                except subprocess.TimeoutExpired:
+                    if timeout is not None and time.perf_counter() - start > timeout:
+                        proc.kill()
+                        raise
+                    if not stopped and stop():
+                        stopped = True
+                        proc.terminate()
     finally:
         if session:
             shutil.rmtree(session, ignore_errors=True)
     wall = time.perf_counter() - start
     log_file = workdir / log
     result = Result(workdir, proc.returncode, log_file.read_text() if log_file.exists() else "",
-                    proc.stdout, proc.stderr, wall)
+                    stdout, stderr, wall, stopped)
     if check and result.failed:
         tail = "\n".join(result.log.splitlines()[-15:])
         raise RunFailed(f"{' '.join(cmd)}\nin {workdir} failed ({proc.returncode}):\n"

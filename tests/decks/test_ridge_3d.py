@@ -4,6 +4,7 @@ the rigid floe, on 1 and 2 ranks; and a run stopped at 1.6 m and resumed from it
 """
 
 import json
+import os
 
 import numpy as np
 import pytest
@@ -118,24 +119,29 @@ def test_resumed_run_matches_the_uninterrupted_one(tiny_runs, tmp_path):
     assert np.array_equal(full["broken"][before | after], resumed["broken"][before | after])
 
 
-def test_time_limit_stops_at_a_checkpoint_and_the_run_continues(tiny_runs, tmp_path):
-    """A sitting with a wall-time limit shorter than its first chunk stops cleanly at its first
-    checkpoint (the feed at δ = 1.904 m), says so in its log and exits 0; the next call
+def test_time_limit_ends_a_sitting_at_a_checkpoint_and_the_run_continues(tiny_runs, tmp_path, monkeypatch):
+    """A sitting whose wall-time limit has passed before its first checkpoint ends just after
+    it (the feed at δ = 1.904 m), is recorded as stopped and not failed; the next call
     continues from that chunk restart file to δ = 3.2 m. The record is the uninterrupted run's
     exactly up to the checkpoint and within 1e-9 of the largest force for the next 0.3 m, with
-    the same broken bonds (the round-off of a restart, as above)."""
+    the same broken bonds (the round-off of a restart, as above), and no gap or repeated step.
+    The tiny scene's restart file is written in milliseconds, so it counts after 1 s here
+    (5 s by default), well within its next chunk."""
+    monkeypatch.setattr(ridge.runs.CheckpointDeadline, "POLL_S", 0.2)
+    monkeypatch.setattr(ridge.runs.CheckpointDeadline, "SETTLE_S", 1.0)
     _, serial, _ = tiny_runs
     rundir = tmp_path / "limited"
     ridge.run_one(rundir, TINY_L, "tiny", time_limit_min=1e-3)
-    first = ridge.read_force(rundir)
-    checkpoint = first["delta"][-1]
-    assert checkpoint == pytest.approx(1.904)
-    assert "ridge_3d: time limit: stopped at the checkpoint" in (rundir / "log.1.lammps").read_text()
+    meta = json.loads((rundir / "run.json").read_text())
+    assert meta["sittings"][0]["stopped"] == "time limit" and meta["sittings"][0]["time_limit_min"] == 1e-3
+    progress = [line for line in (rundir / "log.1.lammps").read_text().splitlines()
+                if line.startswith("ridge_3d: progress:")]
+    assert len(progress) == 1 and "delta = 1.904 of 3.2 m" in progress[0]
+    checkpoint = 1.904
     ridge.run_one(rundir, TINY_L, "tiny")
     meta = json.loads((rundir / "run.json").read_text())
-    assert [s["returncode"] for s in meta["sittings"]] == [0, 0]
     assert [s["resumed_from"] for s in meta["sittings"]] == [None, "ridge.restart.chunk"]
-    assert meta["sittings"][0]["time_limit_min"] == 1e-3 and "time_limit" not in meta["variables"]
+    assert meta["sittings"][1]["returncode"] == 0 and "stopped" not in meta["sittings"][1]
     full, resumed = ridge.read_force(serial), ridge.read_force(rundir)
     assert np.array_equal(full["step"], resumed["step"])
     before = full["delta"] <= checkpoint + 1e-9
@@ -144,6 +150,54 @@ def test_time_limit_stops_at_a_checkpoint_and_the_run_continues(tiny_runs, tmp_p
     scale = np.abs(full["F_per_L"]).max()
     assert np.max(np.abs(full["F_per_L"][after] - resumed["F_per_L"][after])) <= 1e-9 * scale
     assert np.array_equal(full["broken"][before | after], resumed["broken"][before | after])
+
+
+def test_checkpoint_deadline_counts_whole_checkpoints_only(tmp_path):
+    """The rule on a clock and a file of known times (a checkpoint counts once unchanged for
+    5 s): at one the sitting ends if 1.5 times its chunk would pass the deadline; past the
+    deadline it ends at once once it has written one, and never before its first; the file a
+    sitting resumed from does not count."""
+    now = [0.0]
+    ckpt = tmp_path / "ridge.restart.chunk"
+
+    def write(t, size):
+        ckpt.write_bytes(b"x" * size)
+        os.utime(ckpt, (t, t))
+
+    def deadline(at, path=ckpt):
+        return ridge.runs.CheckpointDeadline(path, deadline=at, clock=lambda: now[0])
+
+    write(-50.0, 10)                              # the file this sitting resumed from
+    late, early = deadline(100.0), deadline(40.0)
+    assert not late() and not early()
+    now[0] = 20.0
+    write(20.0, 5)                                # being written
+    assert not late() and not early()
+    now[0] = 22.0
+    write(20.0, 10)                               # still growing
+    assert not late() and not early()
+    now[0] = 26.0                                 # 4 s unchanged: not yet
+    assert not late() and not early()
+    now[0] = 27.0                                 # 5 s unchanged: a chunk of 20 s
+    assert not late()                             # 27 + 30 < 100
+    assert early()                                # 27 + 30 > 40
+    now[0] = 80.0
+    write(80.0, 10)
+    assert not late()
+    now[0] = 85.0
+    assert late()                                 # a chunk of 60 s: 85 + 90 > 100
+    none_yet = deadline(10.0, tmp_path / "elsewhere")
+    now[0] = 500.0
+    assert not none_yet()                         # past it, but no checkpoint of its own yet
+    now[0] = 585.0
+    passed = deadline(600.0)
+    now[0] = 586.0
+    write(586.0, 10)
+    assert not passed()
+    now[0] = 591.0
+    assert not passed()                           # a chunk of 1 s: 591 + 1.5 < 600, go on
+    now[0] = 601.0
+    assert passed()                               # past the deadline with a checkpoint written
 
 
 def test_rows_are_fed_in_and_bonded(tiny_runs):
@@ -206,3 +260,30 @@ def test_resumed_energy_budget_chains_over_sittings(tmp_path_factory, tiny_runs)
     upto = full_delta <= 1.9 + 1e-9
     assert np.array_equal(delta, full_delta[upto])
     assert np.max(np.abs(work - full_work[upto])) <= 1e-9 * full_work[upto][-1]
+
+
+def test_study_stops_at_the_time_limit_and_says_so(tmp_path, monkeypatch):
+    """The study command's control flow, with the runs replaced by stand-ins that record
+    their calls: with --time-limit, a run that the limit ended stops the command (exit status
+    3) before the next realisation starts, each run getting the minutes left; without it,
+    every realisation runs and the command exits 0."""
+    from icedem.ridge import __main__ as cli
+
+    calls = []
+
+    def stand_in(rundir, length, size, r, nprocs, *, params, extra, nice, time_limit_min):
+        calls.append((r, time_limit_min))
+        rundir.mkdir(parents=True, exist_ok=True)
+        sitting = {"stopped": "time limit"} if time_limit_min else {}
+        (rundir / "run.json").write_text(json.dumps({"variables": {}, "sittings": [sitting]}))
+        return rundir
+
+    monkeypatch.setattr(cli.runs, "run_one", stand_in)
+    args = ["study", "--size", "tiny", "--lengths", "4", "--realisations", "2", "--out"]
+    assert cli.main(args + [str(tmp_path / "limited"), "--time-limit", "30"]) == cli.TIME_LIMIT_STATUS
+    assert len(calls) == 1 and calls[0][0] == 1 and 29.9 < calls[0][1] <= 30.0
+    calls.clear()
+    assert cli.main(args + [str(tmp_path / "unlimited")]) == 0
+    assert calls == [(1, 0.0), (2, 0.0)]
+    with pytest.raises(SystemExit):
+        cli.main(args + [str(tmp_path / "bad"), "--time-limit", "-1"])

@@ -169,7 +169,6 @@ def test_a_thickness_scales_the_lattice_and_its_step(h):
     (dict(depth=2.0), "too shallow for delta"),
     (dict(resume=1, restart_file="no_such.restart"), "restart file no_such.restart"),
     (dict(side="walls"), "side must be ice or periodic"),
-    (dict(time_limit=-5), "time_limit (min) must be 0 (none) or positive"),
 ])
 def test_bad_input_stops_with_a_clear_message(tmp_path, variables, message):
     base = dict(runs.variables_for(4.0, "tiny"), **variables)

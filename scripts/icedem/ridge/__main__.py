@@ -12,15 +12,17 @@
     python -m icedem.ridge repose --mu-r 0 0.1 0.3      # slope angles of the rubble (in.repose)
 
 ``study`` runs one process at a time, each realisation to its δ, and is safe to stop: called
-again it continues every run from its newest restart file. With ``--time-limit MIN`` it ends
-by itself before MIN minutes, at the last checkpoint of the run under way (a cluster job's
-wall time). ``--only R`` runs realisation R
+again it continues every run from its newest restart file. With ``--time-limit MIN`` (a
+cluster job's wall time) it ends the run under way at a checkpoint before MIN minutes
+(runs.CheckpointDeadline: its first checkpoint at the latest, so leave a chunk's time spare)
+and exits with status 3; the same command continues. ``--only R`` runs realisation R
 alone, so that two commands can share two cores.
 """
 
 from __future__ import annotations
 
 import argparse
+import json
 import sys
 import time
 from pathlib import Path
@@ -29,6 +31,8 @@ from icedem import env
 from icedem.ridge import runs
 
 RESULTS = env.ROOT / "input_decks" / "ridge_3d" / "results"
+#: the exit status of ``study`` when its time limit ended a run before its δ
+TIME_LIMIT_STATUS = 3
 
 
 def _study(args) -> int:
@@ -48,12 +52,12 @@ def _study(args) -> int:
             if runs.pushed_to(rundir, target):
                 print(f"ridge_3d: {rundir.name} already at delta = {target:g} m", flush=True)
                 continue
+            cp = runs.resume_point(rundir)
             left_min = (deadline - time.time()) / 60.0 if deadline else 0.0
-            if deadline and left_min < 1.0:
+            if deadline and left_min <= 0.0:
                 print(f"ridge_3d: time limit reached; {rundir.name} and the runs after it not started "
                       "(the same command continues)", flush=True)
-                return 0
-            cp = runs.resume_point(rundir)
+                return TIME_LIMIT_STATUS
             print(f"ridge_3d: {rundir.name}: L = {length:g} m, realisation {r} (seed {runs.seed_of(r)}), "
                   f"size {args.size}, {'resuming from ' + cp.name if cp else 'fresh'}; progress: "
                   f"tail -f {rundir}/log.*.lammps", flush=True)
@@ -61,11 +65,10 @@ def _study(args) -> int:
             runs.run_one(rundir, length, args.size, r, args.np, params=params, extra=extra, nice=args.nice,
                          time_limit_min=left_min)
             took = f"in {time.time() - started:.0f} s, delta = {runs.delta_reached(rundir):g} m"
-            stop = float(dict(args.set).get("delta_stop", 0.0))
-            if deadline and not runs.pushed_to(rundir, stop if 0.0 < stop < target else target):
-                print(f"ridge_3d: {rundir.name} stopped at its last checkpoint before the time limit {took}; "
+            if json.loads((rundir / "run.json").read_text())["sittings"][-1].get("stopped"):
+                print(f"ridge_3d: {rundir.name} ended at its checkpoint for the time limit {took}; "
                       "the same command continues it", flush=True)
-                return 0
+                return TIME_LIMIT_STATUS
             print(f"ridge_3d: {rundir.name} done {took}", flush=True)
     return 0
 
@@ -124,8 +127,9 @@ def main(argv=None) -> int:
                        help="ice thickness (m; default the deck's 0.95): the spacing a = H, the "
                             "step dt and the edge profile scaled with it, W from the plate's D")
     study.add_argument("--time-limit", type=float, default=0.0, metavar="MIN",
-                       help="wall-time limit of this command (min; default none): each run stops at "
-                            "its last checkpoint before it, and the same command continues")
+                       help="wall-time limit of this command (min; default none): the run under way "
+                            "ends at a checkpoint before it (at its first at the latest), the command "
+                            "exits with status 3, and the same command continues")
     study.add_argument("--set", nargs=2, action="append", default=[], metavar=("VAR", "VALUE"),
                        help="override a deck variable, e.g. --set mu_r 0.2")
     st = sub.add_parser("status", help="where each run stands (delta reached, wall time, ETA)")
@@ -186,8 +190,6 @@ def main(argv=None) -> int:
     if args.command == "study" and args.time_limit < 0:
         parser.error(f"--time-limit (min) must be positive, or 0 for none, got {args.time_limit:g}")
     if args.command == "variants":
-        import json
-
         from icedem.ridge import study as study_analysis
         variants = dict(_key_dir_pairs(parser, args.runs, "variants are given as NAME=DIR"))
         try:
@@ -231,8 +233,6 @@ def main(argv=None) -> int:
     if args.command == "park":
         return _park(args)
     if args.command == "timestep":
-        import json
-
         from icedem.ridge import study as study_analysis
         table = study_analysis.timestep_check(args.coarse, args.fine, tuple(args.window), args.extra, args.quarter)
         args.out.write_text(json.dumps(table, indent=1))
@@ -250,8 +250,6 @@ def main(argv=None) -> int:
             print(f"wrote {study_analysis.plot_timestep_check(table, args.out.with_suffix('.png'))}")
         return 0
     if args.command == "thickness":
-        import json
-
         from icedem.ridge import study as study_analysis
         by_h = {}
         for h, root in _key_dir_pairs(parser, args.runs, "thickness runs are given as H=DIR"):

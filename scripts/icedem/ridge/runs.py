@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import json
 import lzma
+import math
 import os
 import re
 import shutil
@@ -194,8 +195,8 @@ def run_one(rundir: Path, length: float, size: str, realisation: int = 1, nprocs
 
     A directory with a restart file continues from it (``resume 1``) unless ``fresh``; the
     variables must then be those of its first sitting (checked against run.json).
-    ``time_limit_min`` > 0: the sitting stops at its last checkpoint before that wall time
-    (the deck's ``time_limit``), from which the next call continues.
+    ``time_limit_min`` > 0: the sitting ends at a checkpoint before that many minutes of wall
+    time, as :class:`CheckpointDeadline` decides, and the next call continues from there.
     """
     rundir = Path(rundir)
     rundir.mkdir(parents=True, exist_ok=True)
@@ -229,9 +230,12 @@ def run_one(rundir: Path, length: float, size: str, realisation: int = 1, nprocs
     # written before the sitting too: a sitting that is killed leaves a run that resumes from
     # its chunk restart file (its wall time then stays unknown: null)
     meta_file.write_text(json.dumps(meta, indent=1))
-    result = deck.run(rundir / DECK.name, rundir, dict(variables, time_limit=time_limit_min), nprocs,
-                      check=False, log=log, nice=nice)
+    stop = CheckpointDeadline(rundir / CHECKPOINTS[1], time.time() + 60.0 * time_limit_min) if time_limit_min else None
+    result = deck.run(rundir / DECK.name, rundir, variables, nprocs, check=False, log=log, nice=nice, stop=stop,
+                      poll_s=CheckpointDeadline.POLL_S)
     entry.update(wall_s=result.wall_s, returncode=result.returncode, delta_reached=delta_reached(rundir))
+    if result.stopped:
+        entry["stopped"] = "time limit"
     meta_file.write_text(json.dumps(meta, indent=1))
     if result.failed:
         errors = [line for line in (result.log + result.stdout + result.stderr).splitlines()
@@ -239,6 +243,43 @@ def run_one(rundir: Path, length: float, size: str, realisation: int = 1, nprocs
         raise RuntimeError(f"ridge_3d failed for L = {length:g} m in {rundir}: "
                            f"{errors[-1] if errors else result.stderr[-2000:]}")
     return rundir
+
+
+class CheckpointDeadline:
+    """When to end a sitting before a wall-time ``deadline`` (seconds of ``clock``) without
+    losing work, polled every ``POLL_S`` while it runs: a checkpoint (``path``, the chunk
+    restart file, which LAMMPS writes in place) counts once it is new and has stayed unchanged
+    for ``SETTLE_S``. At each one the sitting ends if the next chunk, taken as 1.5 times the
+    last one, would end past the deadline. Past the deadline it ends at once if it has written
+    a checkpoint (losing at most the chunk since), or else at its first."""
+
+    POLL_S = 1.0
+    SETTLE_S = 5.0
+
+    def __init__(self, path: Path, deadline: float, clock=time.time):
+        self.path, self.deadline, self.clock = Path(path), deadline, clock
+        self.accepted = self.current = self._stamp()       # a previous sitting's file, if any
+        self.current_since = -math.inf
+        self.since = clock()                               # the sitting's start, then each checkpoint
+        self.written = False
+
+    def _stamp(self):
+        try:
+            st = self.path.stat()
+        except FileNotFoundError:
+            return None
+        return (st.st_mtime, st.st_size)
+
+    def __call__(self) -> bool:
+        now, stamp = self.clock(), self._stamp()
+        if stamp != self.current:
+            self.current, self.current_since = stamp, now
+        steady = now - self.current_since >= self.SETTLE_S
+        if steady and stamp is not None and stamp != self.accepted:
+            chunk_s, self.since, self.accepted, self.written = stamp[0] - self.since, stamp[0], stamp, True
+            if now + 1.5 * chunk_s > self.deadline:
+                return True
+        return now > self.deadline and self.written and steady
 
 
 def delta_reached(rundir: Path) -> float:
