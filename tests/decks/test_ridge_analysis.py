@@ -495,6 +495,9 @@ def test_pile_geometry_in_slices_of_the_ridge_length():
     sliced = rubble.geometry_in_slices(pos, radius, mass, L, *args, bin_width=1.0, slice_length=5.0)
     halves = [rubble.geometry(pos[sel], radius[sel], mass[sel], L / 2, *args, bin_width=1.0)
               for sel in (pos[:, 1] < 5.0, pos[:, 1] >= 5.0)]
+    for half in halves:
+        half.pop("profile")
+    assert rubble.geometry_of_slices(pos, radius, mass, L, *args, bin_width=1.0, slice_length=5.0) == halves
     top = max(np.arange(-4.0 + r, 0.8 - r + 1e-9, 0.5)) + r                # the lower half's top
     assert whole["sail_height"] == pytest.approx(max(np.arange(-4.0 + r, 1.5 - r + 1e-9, 0.5)) + r)
     assert sliced["slices"] == 2

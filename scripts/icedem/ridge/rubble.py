@@ -236,14 +236,10 @@ def geometry(positions, radius, mass, length, h, rho_i, rho_w, bin_width):
     }
 
 
-def geometry_in_slices(positions, radius, mass, length, h, rho_i, rho_w, bin_width, slice_length):
-    """The ridge geometry (:func:`geometry`) of slices of the ridge along y, round(length /
-    slice_length) of them (at least one), averaged over the slices that hold ice (a value
-    undefined in a slice, a porosity without a ridge, is left out of its mean), with their
-    count ("slices"). Over the whole length the sail and keel are the extremes over all of it
-    and the cross-sections lie between the extreme top and bottom at each x, so for a ridge that
-    varies along y they grow with L; ridges of different L compare on slices of one length.
-    A periodic ridge's unwrapped y is taken modulo the length."""
+def geometry_of_slices(positions, radius, mass, length, h, rho_i, rho_w, bin_width, slice_length):
+    """The ridge geometry (:func:`geometry`, without its profile) of each slice of the ridge
+    along y, round(length / slice_length) of them (at least one), in order along y; a slice
+    without ice is left out. A periodic ridge's unwrapped y is taken modulo the length."""
     n = max(1, int(round(length / slice_length)))
     which = np.minimum((np.mod(positions[:, 1], length) / (length / n)).astype(int), n - 1)
     parts = []
@@ -253,6 +249,16 @@ def geometry_in_slices(positions, radius, mass, length, h, rho_i, rho_w, bin_wid
             part = geometry(positions[sel], radius[sel], mass[sel], length / n, h, rho_i, rho_w, bin_width)
             part.pop("profile")
             parts.append(part)
+    return parts
+
+
+def geometry_in_slices(positions, radius, mass, length, h, rho_i, rho_w, bin_width, slice_length):
+    """The mean of :func:`geometry_of_slices` over the slices (a value undefined in a slice, a
+    porosity without a ridge, is left out of its mean), with their count ("slices"). Over the
+    whole length the sail and keel are the extremes over all of it and the cross-sections lie
+    between the extreme top and bottom at each x, so for a ridge that varies along y they grow
+    with L; ridges of different L compare on slices of one length."""
+    parts = geometry_of_slices(positions, radius, mass, length, h, rho_i, rho_w, bin_width, slice_length)
     out = {"slices": len(parts)}
     for key in parts[0]:
         values = np.array([p[key] for p in parts])

@@ -138,36 +138,51 @@ def rest_summary(rundir: Path, out: Path) -> dict | None:
 GEOMETRY_SLICE = 10.0
 
 
+def _geometry_snapshots(rundir: Path, near_delta: float | None = None):
+    """Each snapshot ridge_geo.<step>.lammpstrj (with ``near_delta``, the one nearest that δ)
+    as its δ and the arguments of rubble.geometry: positions, radii, masses, L, h, rho_i,
+    rho_w and the bin width a."""
+    from icedem.analysis.readers import universe
+
+    files = sorted(rundir.glob("ridge_geo.*.lammpstrj"), key=rubble.dump_step)
+    if not files:
+        return
+    var = _variables(rundir)
+    h, a, v, dt, rho_i, rho_w = (float(var[k]) for k in ("h", "a", "v", "dt", "rho_i", "rho_w"))
+    if near_delta is not None:
+        files = [min(files, key=lambda p: abs(rubble.dump_step(p) * v * dt - near_delta))]
+    for path in files:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            ts = universe(path, timestep=dt).trajectory[0]
+        yield v * ts.time, (ts.positions.astype(float), ts.data["radius"], ts.data["mass"], _length(rundir),
+                            h, rho_i, rho_w, a)
+
+
 def geometry_series(rundir: Path, near_delta: float | None = None) -> list:
     """Ridge geometry of every snapshot ridge_geo.<step>.lammpstrj, over all the ice (the keel
     reaches 17 m in front of the rigid floe by δ = 60 m at L = 10 m), over the whole ridge
     length and (keys ``sliced_*``, with the count ``slices``) as the mean over slices of about
     ``GEOMETRY_SLICE`` m of it (rubble.geometry_in_slices); with ``near_delta``, of the one
     snapshot nearest that δ."""
-    from icedem.analysis.readers import universe
-
-    files = sorted(rundir.glob("ridge_geo.*.lammpstrj"), key=rubble.dump_step)
-    if not files:
-        return []
-    var = _variables(rundir)
-    h, a, v, dt, rho_i, rho_w = (float(var[k]) for k in ("h", "a", "v", "dt", "rho_i", "rho_w"))
-    if near_delta is not None:
-        files = [min(files, key=lambda p: abs(rubble.dump_step(p) * v * dt - near_delta))]
     out = []
-    for path in files:
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore")
-            u = universe(path, timestep=dt)
-        ts = u.trajectory[0]
-        args = (ts.positions.astype(float), ts.data["radius"], ts.data["mass"], _length(rundir), h, rho_i, rho_w, a)
+    for delta, args in _geometry_snapshots(rundir, near_delta):
         geo = rubble.geometry(*args)
         geo.pop("profile")
         sliced = rubble.geometry_in_slices(*args, slice_length=GEOMETRY_SLICE)
         geo["slices"] = sliced.pop("slices")
-        geo.update({f"sliced_{k}": v for k, v in sliced.items()})
-        geo["delta"] = v * ts.time
+        geo.update({f"sliced_{key}": value for key, value in sliced.items()})
+        geo["delta"] = delta
         out.append(geo)
     return out
+
+
+def slice_geometries(rundir: Path, near_delta: float) -> list:
+    """The ridge geometry of each ``GEOMETRY_SLICE`` m slice of the ridge length, in order
+    along y, at the snapshot nearest δ = ``near_delta`` (rubble.geometry_of_slices)."""
+    for _, args in _geometry_snapshots(rundir, near_delta):
+        return rubble.geometry_of_slices(*args, slice_length=GEOMETRY_SLICE)
+    return []
 
 
 def _length(rundir: Path) -> float:
