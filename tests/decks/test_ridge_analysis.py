@@ -480,7 +480,8 @@ def test_pile_geometry_in_slices_of_the_ridge_length():
     """A 10 m ridge whose rubble block reaches 1.5 m up over y < 5 m and 0.8 m over y > 5 m: the
     whole length's sail is the higher one, two 5 m slices average the two (1.15 m), each slice
     is the geometry of its own half, and a periodic ridge's unwrapped y (some particles one
-    length on) gives the same slices. One slice is the whole length's geometry."""
+    length on) gives the same slices. A slice of level ice only counts in the mean keel but not
+    in the mean porosity. One slice is the whole length's geometry."""
     h, rho_i, rho_w, a, L, r = 0.95, 920.0, 1010.0, 0.95, 10.0, 0.4
     m = rho_i * h * a * a
     z_float = h * (0.5 - rho_i / rho_w)
@@ -509,6 +510,12 @@ def test_pile_geometry_in_slices_of_the_ridge_length():
     wrapped[::3, 1] += L
     again = rubble.geometry_in_slices(wrapped, radius, mass, L, *args, bin_width=1.0, slice_length=5.0)
     assert again == pytest.approx(sliced, rel=1e-12)
+    # with rubble over y < 5 m only, the other slice is level ice: no keel, no porosity to count
+    half_pile = np.array(level + [p for p in block if p[1] < 5.0])
+    r2, m2 = radius[:len(half_pile)], mass[:len(half_pile)]
+    lone = rubble.geometry_in_slices(half_pile, r2, m2, L, *args, bin_width=1.0, slice_length=5.0)
+    assert lone["keel_area"] == pytest.approx(0.5 * halves[0]["keel_area"], rel=1e-12)
+    assert lone["packing_porosity"] == pytest.approx(halves[0]["packing_porosity"], rel=1e-12)
     one = rubble.geometry_in_slices(pos, radius, mass, L, *args, bin_width=1.0, slice_length=10.0)
     assert one == pytest.approx({"slices": 1, **{k: v for k, v in whole.items() if k != "profile"}}, rel=1e-12)
 
