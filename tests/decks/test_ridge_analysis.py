@@ -750,7 +750,7 @@ def test_thickness_series_fits_the_power_law_of_known_means(tmp_path):
     assert series["L"] == 10.0
 
     # a run at another ridge length in the series is refused, naming it
-    write_run(tmp_path / "h1.5", "L30_r1", delta, 2000.0 * 1.5 ** 1.5 + 0.0 * delta, np.zeros_like(delta),
+    write_run(tmp_path / "h1.5", "L30_r1", delta, np.full_like(delta, 2000.0 * 1.5 ** 1.5), np.zeros_like(delta),
               -np.ones_like(delta), length=30.0)
     runs[1.5] = sorted((tmp_path / "h1.5").iterdir())
     with pytest.raises(ValueError, match=r"one ridge length.*L30_r1: L = 30\.0"):
@@ -766,9 +766,9 @@ def test_thickness_command_takes_the_runs_at_its_ridge_length(tmp_path):
 
     delta = np.linspace(0.0, 20.0, 201)
     for h in (0.5, 1.5):
-        write_run(tmp_path / f"h{h}", "L10_r1", delta, 2000.0 * h ** 1.5 + 0.0 * delta, np.zeros_like(delta),
+        write_run(tmp_path / f"h{h}", "L10_r1", delta, np.full_like(delta, 2000.0 * h ** 1.5), np.zeros_like(delta),
                   -np.ones_like(delta))
-    write_run(tmp_path / "h1.5", "L30_r1", delta, 20000.0 + 0.0 * delta, np.zeros_like(delta),
+    write_run(tmp_path / "h1.5", "L30_r1", delta, np.full_like(delta, 20000.0), np.zeros_like(delta),
               -np.ones_like(delta), length=30.0)
     out = tmp_path / "series.json"
     assert main(["thickness", f"0.5={tmp_path / 'h0.5'}", f"1.5={tmp_path / 'h1.5'}", "--out", str(out)]) == 0
