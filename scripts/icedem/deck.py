@@ -159,6 +159,7 @@ def run(deck, workdir, variables: dict | None = None, nprocs: int = 1, *, text: 
                 except subprocess.TimeoutExpired:
                     if timeout is not None and time.perf_counter() - start > timeout:
                         proc.kill()
+                        proc.communicate()
                         raise
                     if not stopped and stop():
                         stopped = True
