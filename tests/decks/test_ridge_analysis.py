@@ -552,7 +552,9 @@ def test_committed_statistics_are_those_of_the_committed_records():
             assert (rest["tracked"], rest["came_to_rest"], rest["long_trajectories"], rest["reactivated"]) == (
                 len(table), rested.sum(), long_enough.sum(), reactivated.sum())
             assert rest["reactivated_fraction"] == pytest.approx(reactivated.sum() / len(table), rel=1e-12)
-            assert rest["cycles_mean"] == pytest.approx(table[long_enough, 3].mean(), rel=1e-12)
+            # none long enough yet (a run short of δ = 10 m after its rests): no mean, NaN
+            cycles = table[long_enough, 3].mean() if long_enough.any() else math.nan
+            assert rest["cycles_mean"] == pytest.approx(cycles, rel=1e-12, nan_ok=True)
     for entry in summary["per_L"]:
         done = [r for r in summary["runs"] if r["L"] == entry["L"] and r.get("mean_F_per_L") is not None]
         assert entry["complete"] == len(done)
