@@ -131,9 +131,10 @@ def test_time_limit_ends_a_sitting_at_a_checkpoint_and_the_run_continues(tiny_ru
     monkeypatch.setattr(ridge.runs.CheckpointDeadline, "SETTLE_S", 1.0)
     _, serial, _ = tiny_runs
     rundir = tmp_path / "limited"
-    ridge.run_one(rundir, TINY_L, "tiny", time_limit_min=1e-3)
+    sitting = ridge.run_one(rundir, TINY_L, "tiny", time_limit_min=1e-3)
     meta = json.loads((rundir / "run.json").read_text())
-    assert meta["sittings"][0]["stopped"] == "time limit" and meta["sittings"][0]["time_limit_min"] == 1e-3
+    assert meta["sittings"] == [sitting]
+    assert sitting["stopped"] == "time limit" and sitting["time_limit_min"] == 1e-3
     progress = [line for line in (rundir / "log.1.lammps").read_text().splitlines()
                 if line.startswith("ridge_3d: progress:")]
     assert len(progress) == 1 and "delta = 1.904 of 3.2 m" in progress[0]
@@ -273,10 +274,7 @@ def test_study_stops_at_the_time_limit_and_says_so(tmp_path, monkeypatch):
 
     def stand_in(rundir, length, size, r, nprocs, *, params, extra, nice, time_limit_min):
         calls.append((r, time_limit_min))
-        rundir.mkdir(parents=True, exist_ok=True)
-        sitting = {"stopped": "time limit"} if time_limit_min else {}
-        (rundir / "run.json").write_text(json.dumps({"variables": {}, "sittings": [sitting]}))
-        return rundir
+        return {"delta_reached": 1.0, **({"stopped": "time limit"} if time_limit_min else {})}
 
     monkeypatch.setattr(cli.runs, "run_one", stand_in)
     args = ["study", "--size", "tiny", "--lengths", "4", "--realisations", "2", "--out"]

@@ -62,10 +62,10 @@ def _study(args) -> int:
                   f"size {args.size}, {'resuming from ' + cp.name if cp else 'fresh'}; progress: "
                   f"tail -f {rundir}/log.*.lammps", flush=True)
             started = time.time()
-            runs.run_one(rundir, length, args.size, r, args.np, params=params, extra=extra, nice=args.nice,
-                         time_limit_min=left_min)
-            took = f"in {time.time() - started:.0f} s, delta = {runs.delta_reached(rundir):g} m"
-            if json.loads((rundir / "run.json").read_text())["sittings"][-1].get("stopped"):
+            sitting = runs.run_one(rundir, length, args.size, r, args.np, params=params, extra=extra,
+                                   nice=args.nice, time_limit_min=left_min)
+            took = f"in {time.time() - started:.0f} s, delta = {sitting['delta_reached']:g} m"
+            if sitting.get("stopped"):
                 print(f"ridge_3d: {rundir.name} ended at its checkpoint for the time limit {took}; "
                       "the same command continues it", flush=True)
                 return TIME_LIMIT_STATUS

@@ -190,8 +190,9 @@ def variables_for(length: float, size: str, realisation: int = 1, params: DeckPa
 
 def run_one(rundir: Path, length: float, size: str, realisation: int = 1, nprocs: int = 1,
             params: DeckParams | None = None, extra: dict | None = None, nice: int = 0,
-            fresh: bool = False, time_limit_min: float = 0.0) -> Path:
-    """Run (or continue) one realisation into ``rundir``; returns that directory.
+            fresh: bool = False, time_limit_min: float = 0.0) -> dict:
+    """Run (or continue) one realisation into ``rundir``; returns its sitting's run.json entry
+    (wall time, return code, the δ reached, and ``stopped`` where the time limit ended it).
 
     A directory with a restart file continues from it (``resume 1``) unless ``fresh``; the
     variables must then be those of its first sitting (checked against run.json).
@@ -242,7 +243,7 @@ def run_one(rundir: Path, length: float, size: str, realisation: int = 1, nprocs
                   if "ERROR" in line and not line.lstrip().startswith(("if ", "print "))]
         raise RuntimeError(f"ridge_3d failed for L = {length:g} m in {rundir}: "
                            f"{errors[-1] if errors else result.stderr[-2000:]}")
-    return rundir
+    return entry
 
 
 class CheckpointDeadline:
